@@ -1,0 +1,50 @@
+#pragma once
+// A trial as native types (the server decodes and validates the HTTP body into this), and its conversion
+// into per-frame joint coordinates and rates: film-angle conversion (Eqs. 4.1-4.3 with the exact rate,
+// DESIGN section 2) and speeds derived from the coordinates when the trial gives none.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "lemmm/kinematics.hpp"
+
+namespace lemmm {
+
+enum class FootAngles : std::uint8_t { Joint, Film };
+
+// Constrained coordinates of the static optimization: the first six (the MTP carries no torque; Section 4.3).
+inline constexpr int kNumTorqueCoords = 6;
+
+struct Trial {
+  std::vector<double> time_s;
+  FootAngles foot_angles = FootAngles::Joint;
+  // Radians (rad/s for speeds). An empty series means "not given": coordinates are then zero, speeds are
+  // derived, torques are unconstrained. Given series have time_s.size() values.
+  std::array<std::vector<double>, kNumCoords> coordinates_rad;
+  std::array<std::vector<double>, kNumCoords> speeds_rad_s;
+  std::array<std::vector<double>, kNumTorqueCoords> torques_Nm;
+  [[nodiscard]] std::size_t frameCount() const noexcept { return time_s.size(); }
+};
+
+struct PreparedTrial {
+  std::vector<FrameCoordinates> frames;        // joint convention
+  std::array<bool, kNumCoords> speed_derived{}; // true where the speed came from the coordinates
+  [[nodiscard]] bool anySpeedDerived() const noexcept {
+    for (bool b : speed_derived) if (b) return true;
+    return false;
+  }
+};
+
+// How derived speeds are computed (stated in responses).
+inline constexpr const char* kDerivedSpeedMethod =
+    "natural cubic spline through each coordinate series over time, differentiated analytically at the samples; "
+    "film angles are differentiated as film angles and converted with d/dt atan(k tan a) = k sec^2 a / (1 + k^2 tan^2 a) * da/dt";
+
+// Preconditions (the server's validator enforces them): time strictly increasing, every given series of
+// matching length, at least two frames if some speed must be derived. Throws std::invalid_argument otherwise.
+PreparedTrial prepareTrial(const Model& model, const Trial& trial);
+
+// Joint-convention value of coordinate c for a value given in the trial's convention.
+double toJointAngle(const Model& model, FootAngles conv, int coord, double value_rad) noexcept;
+
+}  // namespace lemmm

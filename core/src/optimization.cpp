@@ -1,0 +1,652 @@
+// Static optimization: the dual Newton solver, bounded least squares for infeasible frames, the face
+// reduction that makes "the forces that achieve the nearest torque" well posed, min-max activation, and an
+// independent KKT check. docs/optimization.md explains the method.
+#include "lemmm/optimization.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "optimization_internal.hpp"
+
+namespace lemmm {
+
+std::string_view toString(FrameStatus s) noexcept {
+  switch (s) {
+    case FrameStatus::Optimal: return "optimal";
+    case FrameStatus::Infeasible: return "infeasible";
+    case FrameStatus::IterationLimit: return "iteration_limit";
+    case FrameStatus::SolverFailure: return "solver_failure";
+  }
+  return "solver_failure";
+}
+
+void buildForceProblem(const Model& model, const GeometryData& g, const std::vector<MuscleState>& states,
+                       const std::array<bool, kNumTorqueCoords>& constrained,
+                       const std::array<double, kNumTorqueCoords>& torque, const Criterion& criterion,
+                       ForceProblem& out) noexcept {
+  out.rows = 0;
+  for (int q = 0; q < kNumTorqueCoords; ++q)
+    if (constrained[static_cast<std::size_t>(q)]) {
+      out.coord[static_cast<std::size_t>(out.rows)] = q;
+      out.torque_Nm[static_cast<std::size_t>(out.rows)] = torque[static_cast<std::size_t>(q)];
+      ++out.rows;
+    }
+  out.muscles = static_cast<int>(model.muscles.size());
+  out.A.setZero();
+  for (int i = 0; i < out.muscles; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    for (int r = 0; r < out.rows; ++r)
+      out.A(r, i) = g.muscles[ui].moment_arm_m[static_cast<std::size_t>(out.coord[static_cast<std::size_t>(r)])];
+    out.upper_N[ui] = std::max(states[ui].dynamic_force_N, 0.0);
+    out.scale_N[ui] = criterion.type == CriterionType::Stress ? model.muscles[ui].params.max_isometric_force_N
+                                                              : out.upper_N[ui];
+  }
+}
+
+namespace detail {
+
+// ---------------------------------------------------------------------------------------------------
+// Separable problem  min sum_i c_i |x_i|^p  s.t.  A x = b, l <= x <= u  (A: m x n, m <= 6).
+// ---------------------------------------------------------------------------------------------------
+
+void SepProblem::minimizer(int i, double s, double& x, double& dxds) const noexcept {
+  const auto ui = static_cast<std::size_t>(i);
+  const double ci = c[ui];
+  double xi;
+  double d;
+  if (p == 2.0) {
+    xi = s / (2.0 * ci);
+    d = 1.0 / (2.0 * ci);
+  } else if (s == 0.0) {
+    xi = 0.0;
+    d = 0.0;
+  } else {
+    const double mag = std::pow(std::abs(s) / (p * ci), 1.0 / (p - 1.0));
+    xi = s > 0.0 ? mag : -mag;
+    d = mag / ((p - 1.0) * std::abs(s));
+  }
+  if (xi <= l[ui]) { xi = l[ui]; d = (p == 2.0 && s == 0.0 && l[ui] == 0.0) ? d : 0.0; }
+  if (xi >= u[ui]) { xi = u[ui]; d = 0.0; }
+  x = xi;
+  dxds = d;
+}
+
+double SepProblem::cost(int i, double x) const noexcept {
+  const double ax = std::abs(x);
+  return c[static_cast<std::size_t>(i)] * (p == 2.0 ? ax * ax : std::pow(ax, p));
+}
+
+double SepProblem::objective(const std::array<double, kMaxVars>& x) const noexcept {
+  double f = 0.0;
+  for (int i = 0; i < n; ++i) f += cost(i, x[static_cast<std::size_t>(i)]);
+  return f;
+}
+
+namespace {
+
+using VecR = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
+using MatRR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows>;
+
+struct DualEval {
+  double psi;  // dual function value
+  VecR r;      // b - A x(lambda)
+};
+
+DualEval evalDual(const SepProblem& P, const VecR& lambda, std::array<double, kMaxVars>& x,
+                  std::array<double, kMaxVars>& D) noexcept {
+  DualEval e;
+  e.r = P.b.head(P.m);
+  e.psi = lambda.dot(P.b.head(P.m));
+  for (int i = 0; i < P.n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const double s = P.A.col(i).head(P.m).dot(lambda);
+    P.minimizer(i, s, x[ui], D[ui]);
+    e.psi += P.cost(i, x[ui]) - s * x[ui];
+    e.r -= P.A.col(i).head(P.m) * x[ui];
+  }
+  return e;
+}
+
+}  // namespace
+
+DualResult solveDual(const SepProblem& P, double tol, int max_iterations, const VecRMax* lambda0) noexcept {
+  DualResult res;
+  const int m = P.m;
+  VecR lambda = VecR::Zero(m);
+  if (lambda0) lambda = lambda0->head(m);
+  std::array<double, kMaxVars> D{};
+  if (m == 0) {
+    for (int i = 0; i < P.n; ++i) {
+      double dx;
+      P.minimizer(i, 0.0, res.x[static_cast<std::size_t>(i)], dx);
+    }
+    res.converged = true;
+    return res;
+  }
+  DualEval e = evalDual(P, lambda, res.x, D);
+  for (int it = 0; it < max_iterations; ++it) {
+    res.iterations = it;
+    if (e.r.cwiseAbs().maxCoeff() <= tol) {
+      res.converged = true;
+      break;
+    }
+    // Newton system: (A diag(dx/ds) A^T) dlambda = r, the negative Hessian of the concave dual.
+    MatRR H = MatRR::Zero(m, m);
+    for (int i = 0; i < P.n; ++i) {
+      const double d = D[static_cast<std::size_t>(i)];
+      if (d != 0.0) H.noalias() += d * P.A.col(i).head(m) * P.A.col(i).head(m).transpose();
+    }
+    const double trace = H.trace();
+    const double reg = trace > 0.0 ? 1e-13 * trace / m : 1.0;
+    // Rows with no free variable get a gradient step scaled by the column norms (keeps H positive definite).
+    for (int r = 0; r < m; ++r) H(r, r) += reg;
+    const VecR step = Eigen::LDLT<MatRR>(H).solve(e.r);
+    const double slope = e.r.dot(step);
+    double t = 1.0;
+    std::array<double, kMaxVars> xt{}, Dt{};
+    DualEval et;
+    bool accepted = false;
+    for (int ls = 0; ls < 60; ++ls) {
+      const VecR trial = lambda + t * step;
+      et = evalDual(P, trial, xt, Dt);
+      if (et.psi >= e.psi + 1e-4 * t * slope || et.r.cwiseAbs().maxCoeff() <= tol) {
+        lambda = trial;
+        accepted = true;
+        break;
+      }
+      t *= 0.5;
+    }
+    if (!accepted) break;  // no ascent possible at this precision: stalled
+    e = et;
+    res.x = xt;
+    D = Dt;
+    res.iterations = it + 1;
+  }
+  if (e.r.cwiseAbs().maxCoeff() <= tol) res.converged = true;
+  res.lambda.setZero();
+  res.lambda.head(m) = lambda;
+  res.residual_inf = e.r.cwiseAbs().maxCoeff();
+  return res;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Bounded-variable least squares (Stark & Parker 1995): min ||A F - T|| over 0 <= F <= u.
+// The free set's columns stay linearly independent (at most `rows` of them), so every subproblem is a
+// small full-rank least-squares solve.
+// ---------------------------------------------------------------------------------------------------
+BvlsResult boundedLeastSquares(const ForceProblem& p, const std::array<double, kMaxVars>& upper) {
+  BvlsResult out;
+  const int m = p.rows, n = p.muscles;
+  using MatRV = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows>;
+  VecR T(m);
+  for (int r = 0; r < m; ++r) T(r) = p.torque_Nm[static_cast<std::size_t>(r)];
+  enum : char { Lower, Upper, Free };
+  std::array<char, kMaxVars> set{};
+  std::array<double, kMaxVars> F{};
+  set.fill(Lower);
+  for (int i = 0; i < n; ++i)
+    if (upper[static_cast<std::size_t>(i)] <= 0.0) set[static_cast<std::size_t>(i)] = Upper;  // F = 0 = u: fixed
+  auto residual = [&]() {
+    VecR r = T;
+    for (int i = 0; i < n; ++i) r -= p.A.col(i).head(m) * F[static_cast<std::size_t>(i)];
+    return r;
+  };
+  std::array<bool, kMaxVars> blocked{};
+  int iter = 0;
+  const int maxIter = 10 * (n + m) + 20;
+  while (iter < maxIter) {
+    ++iter;
+    const VecR r = residual();
+    const double scale = std::max(1.0, T.norm());
+    const double rn = r.norm();
+    if (rn <= 1e-14 * scale) { out.converged = true; break; }  // T achieved exactly
+    // Most violated KKT condition among the bounded variables: the cosine between the residual and the
+    // column, signed so that positive means "moving off the bound reduces the residual".
+    int best = -1;
+    double bestVal = 1e-12;
+    for (int i = 0; i < n; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      if (set[ui] == Free || upper[ui] <= 0.0 || blocked[ui]) continue;
+      const double an = p.A.col(i).head(m).norm();
+      if (an == 0.0) continue;
+      const double w = p.A.col(i).head(m).dot(r) / (an * rn);
+      const double score = set[ui] == Lower ? w : -w;
+      if (score > bestVal) { bestVal = score; best = i; }
+    }
+    if (best < 0) { out.converged = true; break; }  // KKT conditions hold
+    set[static_cast<std::size_t>(best)] = Free;
+    // Inner loop: move towards the unconstrained least-squares solution on the free set.
+    for (int inner = 0; inner < n + 2; ++inner) {
+      std::array<int, kMaxRows + 1> idx{};
+      int k = 0;
+      for (int i = 0; i < n && k <= m; ++i)
+        if (set[static_cast<std::size_t>(i)] == Free) idx[static_cast<std::size_t>(k++)] = i;
+      if (k > m) {  // numerically dependent columns: drop the newcomer and stop trying it
+        set[static_cast<std::size_t>(best)] = F[static_cast<std::size_t>(best)] >= upper[static_cast<std::size_t>(best)] ? Upper : Lower;
+        blocked[static_cast<std::size_t>(best)] = true;
+        break;
+      }
+      VecR rhs = T;
+      for (int i = 0; i < n; ++i)
+        if (set[static_cast<std::size_t>(i)] != Free) rhs -= p.A.col(i).head(m) * F[static_cast<std::size_t>(i)];
+      MatRV Af(m, k);
+      for (int j = 0; j < k; ++j) Af.col(j) = p.A.col(idx[static_cast<std::size_t>(j)]).head(m);
+      const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1> z =
+          Af.colPivHouseholderQr().solve(rhs);
+      // Largest step towards z that keeps the free variables within their bounds.
+      double alpha = 1.0;
+      int hit = -1;
+      for (int j = 0; j < k; ++j) {
+        const auto ui = static_cast<std::size_t>(idx[static_cast<std::size_t>(j)]);
+        const double zj = z(j), fj = F[ui];
+        double a = 1.0;
+        if (zj < 0.0) a = fj / (fj - zj);
+        else if (zj > upper[ui]) a = (upper[ui] - fj) / (zj - fj);
+        if (a < alpha) { alpha = a; hit = j; }
+      }
+      for (int j = 0; j < k; ++j) {
+        const auto ui = static_cast<std::size_t>(idx[static_cast<std::size_t>(j)]);
+        F[ui] += alpha * (z(j) - F[ui]);
+      }
+      if (hit < 0) break;  // all free variables inside: done with this outer step
+      // Variables that reached a bound leave the free set.
+      for (int j = 0; j < k; ++j) {
+        const auto ui = static_cast<std::size_t>(idx[static_cast<std::size_t>(j)]);
+        const double tolb = 1e-14 * std::max(1.0, upper[ui]);
+        if (j == hit || F[ui] <= tolb || F[ui] >= upper[ui] - tolb) {
+          if (F[ui] <= 0.5 * upper[ui]) { F[ui] = 0.0; set[ui] = Lower; }
+          else { F[ui] = upper[ui]; set[ui] = Upper; }
+        }
+      }
+      if (static_cast<int>(static_cast<std::size_t>(idx[static_cast<std::size_t>(hit)])) == best &&
+          set[static_cast<std::size_t>(best)] != Free)
+        blocked[static_cast<std::size_t>(best)] = true;  // the newcomer bounced straight back: rounding
+    }
+    // A variable that moved successfully unblocks the others.
+    if (set[static_cast<std::size_t>(best)] == Free) blocked.fill(false);
+  }
+  out.iterations = iter;
+  out.F = F;
+  const VecR r = residual();
+  for (int row = 0; row < m; ++row) out.achieved[static_cast<std::size_t>(row)] = T(row) - r(row);
+  out.distance = r.norm();
+  return out;
+}
+
+}  // namespace detail
+
+// =====================================================================================================
+
+namespace {
+
+using detail::SepProblem;
+using VecR = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
+
+void scatter(const SepProblem& P, const std::array<int, kMaxVars>& var, const std::array<double, kMaxVars>& x,
+             ForceSolution& s) {
+  s.force_N.fill(0.0);
+  s.reserve_torque_Nm.fill(0.0);
+  for (int j = 0; j < P.n; ++j) {
+    const int v = var[static_cast<std::size_t>(j)];
+    if (v >= 0) s.force_N[static_cast<std::size_t>(v)] = x[static_cast<std::size_t>(j)];
+    else s.reserve_torque_Nm[static_cast<std::size_t>(-1 - v)] = x[static_cast<std::size_t>(j)];
+  }
+}
+
+void finish(const ForceProblem& fp, const ForceOptions& o, double p, ForceSolution& s) {
+  s.max_activation = 0.0;
+  s.objective = 0.0;
+  for (int i = 0; i < fp.muscles; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const double F = s.force_N[ui];
+    if (fp.upper_N[ui] > 0.0) s.max_activation = std::max(s.max_activation, F / fp.upper_N[ui]);
+    if (fp.scale_N[ui] > 0.0 && F != 0.0) s.objective += std::pow(F / fp.scale_N[ui], p);
+  }
+  for (int r = 0; r < fp.rows; ++r) {
+    const auto ur = static_cast<std::size_t>(r);
+    double achieved = s.reserve_torque_Nm[ur];
+    for (int i = 0; i < fp.muscles; ++i) achieved += fp.A(r, i) * s.force_N[static_cast<std::size_t>(i)];
+    s.residual_Nm[ur] = achieved - fp.torque_Nm[ur];
+    if (o.reserves.enabled && s.reserve_torque_Nm[ur] != 0.0)
+      s.objective += std::pow(std::abs(s.reserve_torque_Nm[ur]) / o.reserves.optimal_torque_Nm, p);
+  }
+  if (o.criterion.type == CriterionType::MinMax) s.objective = s.max_activation;
+}
+
+double feasibilityTolerance(const ForceProblem& fp) {
+  double tmax = 0.0;
+  for (int r = 0; r < fp.rows; ++r) tmax = std::max(tmax, std::abs(fp.torque_Nm[static_cast<std::size_t>(r)]));
+  return 1e-9 * (1.0 + tmax);
+}
+
+// Infeasible frame: nearest achievable torque T* (unique), then the criterion's forces on its face.
+void solveInfeasible(const ForceProblem& fp, const ForceOptions& o, double p, const detail::BvlsResult& bv,
+                     detail::SepSolver solver, ForceSolution& s) {
+  detail::VecRMax normal = detail::VecRMax::Zero();
+  for (int r = 0; r < fp.rows; ++r)
+    normal(r) = fp.torque_Nm[static_cast<std::size_t>(r)] - bv.achieved[static_cast<std::size_t>(r)];
+  int it = 0;
+  const bool ok = detail::solveOnFace(fp, fp.upper_N, p, bv.achieved, normal, o, solver, s, it);
+  s.iterations += it + bv.iterations;
+  s.status = ok ? FrameStatus::Infeasible : FrameStatus::IterationLimit;
+}
+
+// Warm start for p != 2: the p = 2 solution's multipliers refitted to p c_i x_i^(p-1) on its free muscles.
+bool warmStart(const ForceProblem& fp, const ForceOptions& o, const SepProblem& P, detail::VecRMax& lambda, int& it) {
+  SepProblem P2;
+  std::array<int, kMaxVars> var2{};
+  detail::makeSep(fp, o, fp.upper_N, 2.0, P2, var2);
+  const detail::DualResult d2 = detail::solveDual(P2, o.torque_tolerance_Nm, 30, nullptr);
+  it += d2.iterations;
+  using MatVR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxVars, kMaxRows>;
+  MatVR M(P.n, P.m);
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxVars, 1> g(P.n);
+  int rows = 0;
+  for (int j = 0; j < P.n; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    const double x = d2.x[uj];
+    if (x != 0.0 && x < P.u[uj]) {
+      M.row(rows) = P.A.col(j).head(P.m).transpose();
+      g(rows) = P.p * P.c[uj] * std::pow(std::abs(x), P.p - 1.0) * (x < 0 ? -1.0 : 1.0);
+      ++rows;
+    }
+  }
+  if (rows < P.m) return false;
+  lambda.setZero();
+  lambda.head(P.m) = M.topRows(rows).colPivHouseholderQr().solve(g.head(rows));
+  return true;
+}
+
+// Min-max activation: t* = min max_i F_i / F^dyn_i by bisection on the achievability of T with bounds
+// t F^dyn, then the tie-break that makes the forces unique: minimise sum (F_i / F^dyn_i)^2 with every
+// activation at most t* (docs/optimization.md).
+void solveMinMax(const ForceProblem& fp, const ForceOptions& o, ForceSolution& s) {
+  if (fp.rows == 0) { s.status = FrameStatus::Optimal; finish(fp, o, 2.0, s); return; }
+  const detail::BvlsResult full = detail::boundedLeastSquares(fp, fp.upper_N);
+  s.iterations = full.iterations;
+  const double tolFeas = feasibilityTolerance(fp);
+  if (full.distance > tolFeas) {
+    solveInfeasible(fp, o, 2.0, full, detail::dualSepSolver, s);
+    finish(fp, o, 2.0, s);
+    return;
+  }
+  auto scaled = [&](double t) {
+    std::array<double, kMaxVars> u{};
+    for (int i = 0; i < fp.muscles; ++i) u[static_cast<std::size_t>(i)] = t * fp.upper_N[static_cast<std::size_t>(i)];
+    return u;
+  };
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 60 && hi - lo > 1e-12 * hi; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const detail::BvlsResult b = detail::boundedLeastSquares(fp, scaled(mid));
+    s.iterations += b.iterations;
+    (b.distance > tolFeas ? lo : hi) = mid;
+  }
+  // Supporting hyperplane at T of the zonotope with bounds t* F^dyn: its normal as seen from a slightly
+  // smaller zonotope (the normal is constant over a facet).
+  const detail::BvlsResult probe = detail::boundedLeastSquares(fp, scaled(hi * (1.0 - 1e-6)));
+  detail::VecRMax normal = detail::VecRMax::Zero();
+  std::array<double, kMaxRows> target{};
+  for (int r = 0; r < fp.rows; ++r) {
+    const auto ur = static_cast<std::size_t>(r);
+    normal(r) = fp.torque_Nm[ur] - probe.achieved[ur];
+    target[ur] = fp.torque_Nm[ur];
+  }
+  ForceOptions o2 = o;
+  o2.reserves.enabled = false;
+  int it = 0;
+  bool ok = normal.norm() > 0.0 && detail::solveOnFace(fp, scaled(hi), 2.0, target, normal, o2, detail::dualSepSolver, s, it);
+  s.iterations += it;
+  if (ok) {
+    finish(fp, o, 2.0, s);
+    for (int r = 0; r < fp.rows; ++r) ok = ok && std::abs(s.residual_Nm[static_cast<std::size_t>(r)]) <= 1e-6;
+  }
+  if (!ok) {
+    // A mis-classified face (degenerate vertex): the regular problem with the caps opened by 1e-6.
+    SepProblem P;
+    std::array<int, kMaxVars> var{};
+    detail::makeSep(fp, o2, scaled(std::min(hi * (1.0 + 1e-6), 1.0)), 2.0, P, var);
+    for (int j = 0; j < P.n; ++j)
+      P.c[static_cast<std::size_t>(j)] = 1.0 / std::pow(fp.upper_N[static_cast<std::size_t>(var[static_cast<std::size_t>(j)])], 2.0);
+    const detail::DualResult d = detail::solveDual(P, o.torque_tolerance_Nm, std::max(o.max_iterations, 200), nullptr);
+    s.iterations += d.iterations;
+    scatter(P, var, d.x, s);
+    ok = d.converged;
+  }
+  s.status = ok ? FrameStatus::Optimal : FrameStatus::IterationLimit;
+  finish(fp, o, 2.0, s);
+}
+
+}  // namespace
+
+namespace detail {
+
+void makeSep(const ForceProblem& fp, const ForceOptions& o, const std::array<double, kMaxVars>& upper, double p,
+             SepProblem& P, std::array<int, kMaxVars>& var) {
+  P = SepProblem{};
+  P.m = fp.rows;
+  P.p = p;
+  for (int r = 0; r < fp.rows; ++r) P.b(r) = fp.torque_Nm[static_cast<std::size_t>(r)];
+  int n = 0;
+  for (int i = 0; i < fp.muscles; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (!(upper[ui] > 0.0) || !(fp.scale_N[ui] > 0.0)) continue;  // F^dyn = 0: fixed at zero (Section 4.3)
+    const auto un = static_cast<std::size_t>(n);
+    P.A.col(n).head(P.m) = fp.A.col(i).head(P.m);
+    P.c[un] = 1.0 / std::pow(fp.scale_N[ui], p);
+    P.l[un] = 0.0;
+    P.u[un] = upper[ui];
+    var[un] = i;
+    ++n;
+  }
+  if (o.reserves.enabled) {
+    for (int r = 0; r < fp.rows; ++r) {
+      const auto un = static_cast<std::size_t>(n);
+      P.A.col(n).setZero();
+      P.A(r, n) = 1.0;
+      P.c[un] = 1.0 / std::pow(o.reserves.optimal_torque_Nm, p);
+      P.l[un] = -std::numeric_limits<double>::infinity();
+      P.u[un] = std::numeric_limits<double>::infinity();
+      var[un] = -1 - r;
+      ++n;
+    }
+  }
+  P.n = n;
+}
+
+bool dualSepSolver(const SepProblem& P, const ForceOptions& o, std::array<double, kMaxVars>& x, int& iterations) {
+  const DualResult d = solveDual(P, o.torque_tolerance_Nm, std::max(o.max_iterations, 200), nullptr);
+  x = d.x;
+  iterations = d.iterations;
+  return d.converged;
+}
+
+// Forces that achieve `target` (a point on the boundary of the achievable set {A F : 0 <= F <= u}) and
+// minimise the criterion there. `normal` is an outward normal of the supporting hyperplane at `target`:
+// muscles whose moment-arm column has a positive component along it are at their upper bound, negative at
+// zero, and the rest (the face's generators) are free. The free muscles' constraint is projected onto the
+// span of their columns, where `target` is interior, so the reduced problem is regular.
+bool solveOnFace(const ForceProblem& fp, const std::array<double, kMaxVars>& upper, double p,
+                 const std::array<double, kMaxRows>& target, const VecRMax& normal, const ForceOptions& o,
+                 SepSolver solver, ForceSolution& s, int& iterations) {
+  const int m = fp.rows;
+  const double nn = normal.head(m).norm();
+  double amax = 0.0;
+  for (int i = 0; i < fp.muscles; ++i) amax = std::max(amax, fp.A.col(i).head(m).norm());
+  const double tolg = 1e-7 * nn * amax;
+  s.force_N.fill(0.0);
+  s.reserve_torque_Nm.fill(0.0);
+  std::array<int, kMaxVars> freeIdx{};
+  int nf = 0;
+  VecR rhs(m);
+  for (int r = 0; r < m; ++r) rhs(r) = target[static_cast<std::size_t>(r)];
+  for (int i = 0; i < fp.muscles; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (!(upper[ui] > 0.0)) continue;
+    const double g = fp.A.col(i).head(m).dot(normal.head(m));
+    if (g > tolg) s.force_N[ui] = upper[ui];
+    else if (g < -tolg) s.force_N[ui] = 0.0;
+    else { freeIdx[static_cast<std::size_t>(nf++)] = i; continue; }
+    rhs -= fp.A.col(i).head(m) * s.force_N[ui];
+  }
+  iterations = 0;
+  if (nf == 0) return true;
+  using MatRV = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxVars>;
+  MatRV Af(m, nf);
+  for (int j = 0; j < nf; ++j) Af.col(j) = fp.A.col(freeIdx[static_cast<std::size_t>(j)]).head(m);
+  Eigen::JacobiSVD<MatRV> svd(Af, Eigen::ComputeFullU);
+  const auto& sv = svd.singularValues();
+  int k = 0;
+  for (int j = 0; j < sv.size(); ++j)
+    if (sv(j) > 1e-9 * sv(0)) ++k;
+  SepProblem P;
+  P.m = k;
+  P.n = nf;
+  P.p = p;
+  const auto& U = svd.matrixU();
+  P.b.head(k) = U.leftCols(k).transpose() * rhs;
+  for (int j = 0; j < nf; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    const auto ui = static_cast<std::size_t>(freeIdx[uj]);
+    P.A.col(j).head(k) = U.leftCols(k).transpose() * Af.col(j);
+    P.c[uj] = 1.0 / std::pow(fp.scale_N[ui], p);
+    P.l[uj] = 0.0;
+    P.u[uj] = upper[ui];
+  }
+  std::array<double, kMaxVars> x{};
+  const bool ok = solver(P, o, x, iterations);
+  for (int j = 0; j < nf; ++j) s.force_N[static_cast<std::size_t>(freeIdx[static_cast<std::size_t>(j)])] = x[static_cast<std::size_t>(j)];
+  return ok;
+}
+
+void solveFrameWith(const ForceProblem& fp, const ForceOptions& o, SepSolver solver, ForceSolution& s) {
+  const double p = o.criterion.exponent;
+  SepProblem P;
+  std::array<int, kMaxVars> var{};
+  makeSep(fp, o, fp.upper_N, p, P, var);
+  const bool dual = solver == dualSepSolver;
+  DualResult d;
+  if (dual) {
+    // Fast path: a few dual Newton iterations settle almost every frame.
+    VecRMax lambda0;
+    const bool warm = p != 2.0 && P.m > 0 && warmStart(fp, o, P, lambda0, s.iterations);
+    d = solveDual(P, o.torque_tolerance_Nm, 30, warm ? &lambda0 : nullptr);
+    s.iterations += d.iterations;
+    if (d.converged) {
+      scatter(P, var, d.x, s);
+      s.status = FrameStatus::Optimal;
+      finish(fp, o, p, s);
+      return;
+    }
+  }
+  if (!o.reserves.enabled && fp.rows > 0) {
+    const BvlsResult bv = boundedLeastSquares(fp, fp.upper_N);
+    if (bv.distance > feasibilityTolerance(fp)) {
+      solveInfeasible(fp, o, p, bv, solver, s);
+      finish(fp, o, p, s);
+      return;
+    }
+  }
+  std::array<double, kMaxVars> x{};
+  bool ok;
+  if (dual) {
+    const VecRMax l0 = d.lambda;
+    d = solveDual(P, o.torque_tolerance_Nm, std::max(o.max_iterations, 200), &l0);
+    s.iterations += d.iterations;
+    x = d.x;
+    ok = d.converged;
+  } else {
+    int it = 0;
+    ok = solver(P, o, x, it);
+    s.iterations += it;
+  }
+  scatter(P, var, x, s);
+  s.status = ok ? FrameStatus::Optimal : FrameStatus::IterationLimit;
+  finish(fp, o, p, s);
+}
+
+}  // namespace detail
+
+void solveForces(const ForceProblem& fp, const ForceOptions& o, ForceSolution& s) {
+  s = ForceSolution{};
+  const bool minmax = o.criterion.type == CriterionType::MinMax;
+  if (o.solver == SolverKind::Ipopt) {
+    if (minmax) detail::solveMinMaxWithIpopt(fp, o, s);
+    else detail::solveFrameWith(fp, o, detail::ipoptSepSolver, s);
+    return;
+  }
+  if (minmax) solveMinMax(fp, o, s);
+  else if (o.criterion.exponent == 1.0) detail::solveFrameWith(fp, o, detail::simplexSepSolver, s);
+  else detail::solveFrameWith(fp, o, detail::dualSepSolver, s);
+}
+
+// -----------------------------------------------------------------------------------------------------
+// Independent KKT check.
+// -----------------------------------------------------------------------------------------------------
+KktReport checkKkt(const ForceProblem& fp, const Criterion& c, const ForceSolution& s, const ReserveOptions& reserves) {
+  KktReport k;
+  const int m = fp.rows;
+  const double p = c.exponent;
+  for (int r = 0; r < m; ++r) {
+    double a = s.reserve_torque_Nm[static_cast<std::size_t>(r)];
+    for (int i = 0; i < fp.muscles; ++i) a += fp.A(r, i) * s.force_N[static_cast<std::size_t>(i)];
+    k.max_torque_residual_Nm = std::max(k.max_torque_residual_Nm, std::abs(a - fp.torque_Nm[static_cast<std::size_t>(r)]));
+  }
+  // Gradient of the criterion; variables at a bound vs free.
+  struct V { Eigen::Matrix<double, kMaxRows, 1> a; double grad; int where; };  // where: -1 lower, 0 free, 1 upper
+  std::vector<V> vars;
+  double gscale = 0.0;
+  for (int i = 0; i < fp.muscles; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const double F = s.force_N[ui], u = fp.upper_N[ui];
+    k.max_bound_violation_N = std::max({k.max_bound_violation_N, -F, F - u});
+    if (!(u > 0.0)) continue;
+    V v;
+    v.a.setZero();
+    v.a.head(m) = fp.A.col(i).head(m);
+    v.grad = p * std::pow(std::max(F, 0.0), p - 1.0) / std::pow(fp.scale_N[ui], p);
+    const double tolb = 1e-7 * u;
+    v.where = F <= tolb ? -1 : (F >= u - tolb ? 1 : 0);
+    gscale = std::max(gscale, std::abs(v.grad));
+    vars.push_back(v);
+  }
+  if (reserves.enabled)
+    for (int r = 0; r < m; ++r) {
+      V v;
+      v.a.setZero();
+      v.a(r) = 1.0;
+      const double tau = s.reserve_torque_Nm[static_cast<std::size_t>(r)];
+      v.grad = p * std::pow(std::abs(tau), p - 1.0) * (tau < 0 ? -1.0 : 1.0) / std::pow(reserves.optimal_torque_Nm, p);
+      v.where = 0;
+      gscale = std::max(gscale, std::abs(v.grad));
+      vars.push_back(v);
+    }
+  if (m == 0 || gscale == 0.0) return k;
+  // Multipliers: least squares on the free variables' stationarity.
+  Eigen::MatrixXd M(0, m);
+  Eigen::VectorXd g(0);
+  for (const V& v : vars)
+    if (v.where == 0) {
+      M.conservativeResize(M.rows() + 1, m);
+      g.conservativeResize(g.size() + 1);
+      M.row(M.rows() - 1) = v.a.head(m).transpose();
+      g(g.size() - 1) = v.grad;
+    }
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
+  if (M.rows() > 0) lambda = M.completeOrthogonalDecomposition().solve(g);
+  double amax = 0.0;
+  for (const V& v : vars) amax = std::max(amax, v.a.head(m).norm());
+  const double scale = gscale + amax * lambda.norm();
+  for (const V& v : vars) {
+    const double red = v.grad - v.a.head(m).dot(lambda);  // reduced gradient
+    if (v.where == 0) k.stationarity = std::max(k.stationarity, std::abs(red) / scale);
+    else if (v.where < 0) k.complementarity = std::max(k.complementarity, std::max(0.0, -red) / scale);
+    else k.complementarity = std::max(k.complementarity, std::max(0.0, red) / scale);
+  }
+  return k;
+}
+
+}  // namespace lemmm

@@ -1,0 +1,15 @@
+# lemmm_service: everything of the server but the HTTP layer (unit-testable without sockets).
+add_library(lemmm_service src/worker_pool.cpp src/json_codec.cpp src/service.cpp)
+target_include_directories(lemmm_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(lemmm_service PUBLIC lemmm_core Threads::Threads PRIVATE lemmm_warnings nlohmann_json::nlohmann_json)
+
+set(OPENAPI_SRC ${CMAKE_SOURCE_DIR}/api/openapi.yaml)
+set(OPENAPI_CPP ${CMAKE_CURRENT_BINARY_DIR}/openapi_embedded.cpp)
+add_custom_command(OUTPUT ${OPENAPI_CPP}
+  COMMAND ${CMAKE_COMMAND} -DIN=${OPENAPI_SRC} -DOUT=${OPENAPI_CPP} -DNAME=kOpenApiYaml -P ${CMAKE_SOURCE_DIR}/cmake/EmbedFile.cmake
+  DEPENDS ${OPENAPI_SRC} ${CMAKE_SOURCE_DIR}/cmake/EmbedFile.cmake
+  COMMENT "Embedding api/openapi.yaml")
+
+add_executable(lemmm-server src/main.cpp src/http_server.cpp ${OPENAPI_CPP})
+target_link_libraries(lemmm-server PRIVATE lemmm_service lemmm_warnings PkgConfig::HTTPLIB)
+install(TARGETS lemmm-server RUNTIME DESTINATION bin)

@@ -1,0 +1,615 @@
+#include "json_codec.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace lemmm::server {
+
+using nlohmann::json;
+using ordered_json = nlohmann::ordered_json;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::size_t kMaxReportedErrors = 50;
+
+constexpr std::array<std::string_view, kNumQuantities> kQuantityNames = {
+    "mt_length", "mt_shortening_velocity", "moment_arms", "moment_vectors", "fiber_length", "tendon_length",
+    "tendon_strain", "pennation_angle", "fiber_shortening_velocity", "static_force", "tendon_force",
+    "dynamic_force", "state", "force", "activation"};
+constexpr std::array<std::string_view, kNumQuantities> kQuantityUnits = {
+    "m", "m/s", "m", "m", "m", "m", "1", "rad", "m/s", "N", "N", "N", "1", "N", "1"};
+}  // namespace
+
+std::string_view endpointPath(Endpoint e) noexcept {
+  switch (e) {
+    case Endpoint::Geometry: return "/geometry";
+    case Endpoint::MuscleState: return "/muscle-state";
+    case Endpoint::Forces: return "/forces";
+  }
+  return "/geometry";
+}
+std::string_view quantityName(Quantity q) noexcept { return kQuantityNames[static_cast<std::size_t>(q)]; }
+std::string_view quantityUnit(Quantity q) noexcept { return kQuantityUnits[static_cast<std::size_t>(q)]; }
+Stage quantityStage(Quantity q) noexcept {
+  if (q <= Quantity::MomentVectors) return Stage::Geometry;
+  if (q <= Quantity::State) return Stage::MuscleState;
+  return Stage::Forces;
+}
+
+namespace {
+
+Stage endpointStage(Endpoint e) {
+  return e == Endpoint::Geometry ? Stage::Geometry : (e == Endpoint::MuscleState ? Stage::MuscleState : Stage::Forces);
+}
+
+std::string escapePointerToken(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+// Collects every problem of a body before answering, so a user fixes them all in one round.
+class Errors {
+ public:
+  void add(std::string pointer, std::string message) {
+    ++count_;
+    if (items_.size() < kMaxReportedErrors) items_.push_back({std::move(pointer), std::move(message)});
+  }
+  [[nodiscard]] bool any() const { return count_ > 0; }
+  [[noreturn]] void raise() const {
+    Problem p;
+    p.status = 422;
+    p.title = "The trial is not valid";
+    p.detail = std::to_string(count_) + (count_ == 1 ? " problem" : " problems") + " in the request body" +
+               (count_ > items_.size() ? " (the first " + std::to_string(items_.size()) + " are listed)" : "") +
+               "; see errors[].pointer.";
+    p.errors = items_;
+    throw RequestError(std::move(p));
+  }
+
+ private:
+  std::vector<ProblemItem> items_;
+  std::size_t count_ = 0;
+};
+
+std::string typeName(const json& v) {
+  if (v.is_null()) return "null";
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_array()) return "an array";
+  return "an object";
+}
+
+// A numeric series: array of finite numbers. Returns false (and reports) if unusable.
+bool readSeries(const json& v, const std::string& ptr, std::size_t expected, bool expectedKnown, double scale,
+                std::vector<double>& out, Errors& err) {
+  if (!v.is_array()) {
+    err.add(ptr, "must be an array of numbers, got " + typeName(v));
+    return false;
+  }
+  bool ok = true;
+  if (expectedKnown && v.size() != expected) {
+    err.add(ptr, "has " + std::to_string(v.size()) + " values but time has " + std::to_string(expected) +
+                     " (every series needs one value per time entry)");
+    ok = false;
+  }
+  out.clear();
+  out.reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const json& x = v[i];
+    if (!x.is_number()) {
+      err.add(ptr + "/" + std::to_string(i), "must be a number, got " + typeName(x));
+      ok = false;
+      continue;
+    }
+    const double d = x.get<double>();
+    if (!std::isfinite(d)) {
+      err.add(ptr + "/" + std::to_string(i), "must be a finite number");
+      ok = false;
+      continue;
+    }
+    out.push_back(d * scale);
+  }
+  return ok;
+}
+
+const std::set<std::string>& topLevelKeys() {
+  static const std::set<std::string> k = {"time", "units", "foot_angles", "coordinates", "speeds", "torques", "outputs", "options"};
+  return k;
+}
+
+std::string keyList(const std::vector<std::string_view>& keys) {
+  std::string s;
+  for (auto k : keys) s += (s.empty() ? "" : ", ") + std::string(k);
+  return s;
+}
+
+std::vector<std::string_view> coordKeys(int n) {
+  std::vector<std::string_view> v;
+  for (int i = 0; i < n; ++i) v.push_back(kCoordIds[static_cast<std::size_t>(i)]);
+  return v;
+}
+
+void decodeOptions(const json& o, Request& r, Errors& err) {
+  if (!o.is_object()) {
+    err.add("/options", "must be an object");
+    return;
+  }
+  r.options_given = !o.empty();
+  for (auto it = o.begin(); it != o.end(); ++it) {
+    const std::string key = it.key();
+    const std::string ptr = "/options/" + escapePointerToken(key);
+    const json& v = it.value();
+    if (key == "criterion") {
+      if (!v.is_object()) { err.add(ptr, "must be an object like {\"type\": \"activation\", \"exponent\": 2}"); continue; }
+      bool exponentGiven = false;
+      for (auto c = v.begin(); c != v.end(); ++c) {
+        const std::string cp = ptr + "/" + escapePointerToken(c.key());
+        if (c.key() == "type") {
+          const std::string t = c.value().is_string() ? c.value().get<std::string>() : "";
+          if (t == "activation") r.options.criterion.type = CriterionType::Activation;
+          else if (t == "stress") r.options.criterion.type = CriterionType::Stress;
+          else if (t == "minmax") r.options.criterion.type = CriterionType::MinMax;
+          else err.add(cp, "must be one of \"activation\" (sum (F/F^dyn)^p, the thesis' Eq. 4.39), \"stress\" (sum (F/F_o^M)^p) or \"minmax\" (minimise the largest F/F^dyn)");
+        } else if (c.key() == "exponent") {
+          exponentGiven = true;
+          if (!c.value().is_number() || !std::isfinite(c.value().get<double>())) { err.add(cp, "must be a number from 1 to 10"); continue; }
+          const double p = c.value().get<double>();
+          if (!(p >= 1.0 && p <= 10.0)) err.add(cp, "must be from 1 to 10 (got " + c.value().dump() + ")");
+          else r.options.criterion.exponent = p;
+        } else {
+          err.add(cp, "unknown key; criterion takes \"type\" and \"exponent\"");
+        }
+      }
+      if (exponentGiven && r.options.criterion.type == CriterionType::MinMax)
+        err.add(ptr + "/exponent", "does not apply to the \"minmax\" criterion");
+    } else if (key == "solver") {
+      const std::string s = v.is_string() ? v.get<std::string>() : "";
+      if (s == "dual_newton") r.options.solver = SolverKind::DualNewton;
+      else if (s == "ipopt") r.options.solver = SolverKind::Ipopt;
+      else err.add(ptr, "must be \"dual_newton\" (default) or \"ipopt\" (reference)");
+    } else if (key == "reserves") {
+      if (v.is_boolean()) {
+        r.options.reserves.enabled = v.get<bool>();
+      } else if (v.is_object()) {
+        r.options.reserves.enabled = true;
+        for (auto c = v.begin(); c != v.end(); ++c) {
+          const std::string cp = ptr + "/" + escapePointerToken(c.key());
+          if (c.key() == "optimal_torque_Nm") {
+            const double t = c.value().is_number() ? c.value().get<double>() : -1.0;
+            if (!(std::isfinite(t) && t > 0.0)) err.add(cp, "must be a positive number (N m)");
+            else r.options.reserves.optimal_torque_Nm = t;
+          } else if (c.key() == "enabled") {
+            if (!c.value().is_boolean()) err.add(cp, "must be true or false");
+            else r.options.reserves.enabled = c.value().get<bool>();
+          } else {
+            err.add(cp, "unknown key; reserves take \"enabled\" and \"optimal_torque_Nm\"");
+          }
+        }
+      } else {
+        err.add(ptr, "must be true, false or an object {\"optimal_torque_Nm\": 1.0}");
+      }
+    } else {
+      err.add(ptr, "unknown option; /forces takes \"criterion\", \"solver\" and \"reserves\"");
+    }
+  }
+}
+
+}  // namespace
+
+Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view body) {
+  json doc;
+  try {
+    doc = json::parse(body.begin(), body.end());
+  } catch (const json::parse_error& e) {
+    Problem p;
+    p.status = 400;
+    p.title = "Malformed JSON";
+    p.detail = std::string("The request body is not valid JSON: ") + e.what();
+    p.errors.push_back({"", "not valid JSON (byte " + std::to_string(e.byte) + ")"});
+    throw RequestError(std::move(p));
+  }
+  Errors err;
+  Request r;
+  r.endpoint = endpoint;
+  if (!doc.is_object()) {
+    err.add("", "the body must be a JSON object (a trial), got " + typeName(doc));
+    err.raise();
+  }
+  for (auto it = doc.begin(); it != doc.end(); ++it)
+    if (!topLevelKeys().count(it.key()))
+      err.add("/" + escapePointerToken(it.key()),
+              "unknown key; a trial has time, units, foot_angles, coordinates, speeds, torques, outputs, options");
+
+  // units
+  double angleScale = 1.0;
+  if (const auto u = doc.find("units"); u != doc.end()) {
+    if (!u->is_object()) err.add("/units", "must be an object like {\"angle\": \"rad\"}");
+    else
+      for (auto it = u->begin(); it != u->end(); ++it) {
+        const std::string ptr = "/units/" + escapePointerToken(it.key());
+        if (it.key() != "angle") { err.add(ptr, "unknown key; units has only \"angle\" (torques are N m, time s)"); continue; }
+        const std::string a = it.value().is_string() ? it.value().get<std::string>() : "";
+        if (a == "rad") angleScale = 1.0;
+        else if (a == "deg") { angleScale = kPi / 180.0; r.degrees = true; }
+        else err.add(ptr, "must be \"rad\" or \"deg\"");
+      }
+  }
+  // foot_angles
+  if (const auto f = doc.find("foot_angles"); f != doc.end()) {
+    const std::string a = f->is_string() ? f->get<std::string>() : "";
+    if (a == "joint") r.trial.foot_angles = FootAngles::Joint;
+    else if (a == "film") r.trial.foot_angles = FootAngles::Film;
+    else err.add("/foot_angles", "must be \"joint\" (theta6..theta8, the default) or \"film\" (film-plane angles, Eqs. 4.1-4.3)");
+  }
+  // time
+  std::size_t n = 0;
+  bool timeOk = false;
+  if (const auto t = doc.find("time"); t == doc.end()) {
+    err.add("/time", "missing: a trial needs \"time\", an array of strictly increasing times in seconds");
+  } else if (readSeries(*t, "/time", 0, false, 1.0, r.trial.time_s, err)) {
+    n = r.trial.time_s.size();
+    timeOk = true;
+    if (n == 0) {
+      err.add("/time", "is empty: a trial needs at least one frame");
+      timeOk = false;
+    }
+    for (std::size_t i = 1; i < n; ++i)
+      if (!(r.trial.time_s[i] > r.trial.time_s[i - 1])) {
+        err.add("/time/" + std::to_string(i), "time must be strictly increasing (" + std::to_string(r.trial.time_s[i]) +
+                                                  " s follows " + std::to_string(r.trial.time_s[i - 1]) + " s)");
+        timeOk = false;
+      }
+  }
+  // coordinates, speeds, torques
+  std::array<bool, kNumCoords> coordGiven{}, speedGiven{}, unusedGiven{};
+  auto readBlock = [&](const char* key, int ncoords, double scale, auto& target, const char* what,
+                       std::array<bool, kNumCoords>& given) {
+    const auto b = doc.find(key);
+    if (b == doc.end()) return;
+    const std::string ptr = std::string("/") + key;
+    if (!b->is_object()) { err.add(ptr, std::string("must be an object keyed by ") + what); return; }
+    for (auto it = b->begin(); it != b->end(); ++it) {
+      const std::string cp = ptr + "/" + escapePointerToken(it.key());
+      const auto c = coordIndex(it.key());
+      if (!c || *c >= ncoords) {
+        err.add(cp, "unknown " + std::string(what) + "; expected one of " + keyList(coordKeys(ncoords)) +
+                        (std::string(key) == "torques" && it.key() == "mtp_angle"
+                             ? " (the static optimization constrains six coordinates, Section 4.3; the MTP carries no torque)"
+                             : ""));
+        continue;
+      }
+      given[static_cast<std::size_t>(*c)] = true;
+      readSeries(it.value(), cp, n, timeOk, scale, target[static_cast<std::size_t>(*c)], err);
+    }
+  };
+  readBlock("coordinates", kNumCoords, angleScale, r.trial.coordinates_rad, "coordinate", coordGiven);
+  readBlock("speeds", kNumCoords, angleScale, r.trial.speeds_rad_s, "coordinate", speedGiven);
+  readBlock("torques", kNumTorqueCoords, 1.0, r.trial.torques_Nm, "torque coordinate", unusedGiven);
+
+  // Speeds for coordinates the trial does not give, and speeds that cannot be derived.
+  for (int c = 0; c < kNumCoords; ++c) {
+    const auto uc = static_cast<std::size_t>(c);
+    if (speedGiven[uc] && !coordGiven[uc])
+      err.add("/speeds/" + std::string(kCoordIds[uc]),
+              "speed given for a coordinate that /coordinates does not give (an absent coordinate is zero)");
+    if (timeOk && n == 1 && coordGiven[uc] && !speedGiven[uc])
+      err.add("/speeds/" + std::string(kCoordIds[uc]),
+              "missing: with a single frame the speed of a given coordinate cannot be derived from the coordinates");
+  }
+  // Range of every given coordinate, in the joint convention (film angles are converted first).
+  if (timeOk) {
+    for (int c = 0; c < kNumCoords; ++c) {
+      const auto uc = static_cast<std::size_t>(c);
+      const auto& q = r.trial.coordinates_rad[uc];
+      if (q.size() != n) continue;
+      const bool film = r.trial.foot_angles == FootAngles::Film && c >= kAnkleAngle;
+      const auto& info = model.coordinates[uc];
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::string ptr = "/coordinates/" + std::string(kCoordIds[uc]) + "/" + std::to_string(i);
+        if (film && !(std::abs(q[i]) < 0.5 * kPi)) {
+          err.add(ptr, "a film-plane angle must lie strictly between -90 and 90 degrees");
+          continue;
+        }
+        const double v = toJointAngle(model, r.trial.foot_angles, c, q[i]);
+        if (v < info.min_rad || v > info.max_rad) {
+          std::ostringstream m;
+          m << "outside the model's range of " << info.id << ": " << v << " rad";
+          if (r.degrees || film) m << " (given " << (r.degrees ? q[i] * 180.0 / kPi : q[i]) << (r.degrees ? " deg" : " rad") << (film ? ", film-plane" : "") << ")";
+          m << " is not in [" << info.min_rad << ", " << info.max_rad << "] rad";
+          err.add(ptr, m.str());
+        }
+      }
+    }
+  }
+  // outputs
+  const Stage stage = endpointStage(endpoint);
+  if (const auto o = doc.find("outputs"); o != doc.end()) {
+    if (!o->is_array()) err.add("/outputs", "must be an array of quantity names");
+    else {
+      std::set<int> chosen;
+      for (std::size_t i = 0; i < o->size(); ++i) {
+        const std::string ptr = "/outputs/" + std::to_string(i);
+        const json& v = (*o)[i];
+        int found = -1;
+        if (v.is_string())
+          for (int q = 0; q < kNumQuantities; ++q)
+            if (kQuantityNames[static_cast<std::size_t>(q)] == v.get<std::string>()) found = q;
+        if (found < 0) { err.add(ptr, "unknown quantity " + v.dump()); continue; }
+        if (quantityStage(static_cast<Quantity>(found)) > stage) {
+          err.add(ptr, "\"" + std::string(kQuantityNames[static_cast<std::size_t>(found)]) + "\" is not computed by " +
+                           std::string(endpointPath(endpoint)));
+          continue;
+        }
+        chosen.insert(found);
+      }
+      for (int q : chosen) r.outputs.push_back(static_cast<Quantity>(q));
+    }
+  } else if (endpoint == Endpoint::Forces) {
+    r.outputs = {Quantity::DynamicForce, Quantity::Force, Quantity::Activation};
+  } else {
+    for (int q = 0; q < kNumQuantities; ++q)
+      if (quantityStage(static_cast<Quantity>(q)) <= stage) r.outputs.push_back(static_cast<Quantity>(q));
+  }
+  // options
+  if (const auto o = doc.find("options"); o != doc.end()) decodeOptions(*o, r, err);
+  // torques are what /forces needs
+  if (endpoint == Endpoint::Forces) {
+    bool any = false;
+    for (const auto& t : r.trial.torques_Nm) any = any || !t.empty();
+    const auto t = doc.find("torques");
+    if (t == doc.end())
+      err.add("/torques", "missing: /forces needs joint torques (N m) for at least one of " + keyList(coordKeys(kNumTorqueCoords)));
+    else if (t->is_object() && t->empty())
+      err.add("/torques", "is empty: give the torque (N m) of at least one of " + keyList(coordKeys(kNumTorqueCoords)));
+    (void)any;
+  }
+  if (err.any()) err.raise();
+  return r;
+}
+
+// -------------------------------------------------------------------------------------------------
+// Responses
+// -------------------------------------------------------------------------------------------------
+namespace {
+
+template <class F>
+ordered_json series(std::size_t n, F&& f) {
+  ordered_json a = ordered_json::array();
+  for (std::size_t i = 0; i < n; ++i) a.push_back(f(i));
+  return a;
+}
+
+constexpr std::array<const char*, 6> kMomentVectorKeys = {"hip_x", "hip_y", "hip_z", "knee_z", "ankle_z", "subtalar_x"};
+
+ordered_json warning(std::string code, std::string message, const std::string* muscle, const std::vector<std::size_t>* frames) {
+  ordered_json w;
+  w["code"] = std::move(code);
+  w["message"] = std::move(message);
+  if (muscle) w["muscle"] = *muscle;
+  if (frames) w["frames"] = *frames;
+  return w;
+}
+
+}  // namespace
+
+std::string encodeResponse(const Model& model, const Request& req, const ComputeResult& res) {
+  const std::size_t n = res.frames.size();
+  const auto& frames = res.frames;
+  ordered_json out;
+  out["endpoint"] = std::string(endpointPath(req.endpoint));
+  out["model"] = {{"name", model.name}, {"muscles", model.muscles.size()}};
+  out["time"] = req.trial.time_s;
+
+  ordered_json units;
+  units["time"] = "s";
+  units["coordinates"] = "rad";
+  units["speeds"] = "rad/s";
+  for (Quantity q : req.outputs) units[std::string(quantityName(q))] = std::string(quantityUnit(q));
+  if (req.endpoint == Endpoint::Forces) {
+    units["frames.objective"] = "1";
+    units["frames.max_activation"] = "1";
+    units["frames.residuals"] = "N m";
+    units["frames.reserve_torques"] = "N m";
+  }
+  out["units"] = units;
+
+  // Coordinates and speeds as computed (joint convention), with the patella angle theta5.
+  ordered_json coords, speeds;
+  for (int c = 0; c < kNumCoords; ++c) {
+    const auto uc = static_cast<std::size_t>(c);
+    coords[std::string(kCoordIds[uc])] = series(n, [&](std::size_t i) { return res.prepared.frames[i].q_rad[uc]; });
+    speeds[std::string(kCoordIds[uc])] = series(n, [&](std::size_t i) { return res.prepared.frames[i].qdot_rad_s[uc]; });
+  }
+  coords["patella_angle"] = series(n, [&](std::size_t i) { return frames[i].geometry.kin.theta5_rad; });
+  speeds["patella_angle"] = series(n, [&](std::size_t i) { return frames[i].geometry.kin.theta5_dot_rad_s; });
+  out["coordinates"] = coords;
+  out["speeds"] = speeds;
+  ordered_json warnings = ordered_json::array();
+  if (res.prepared.anySpeedDerived()) {
+    ordered_json d;
+    std::vector<std::string> which;
+    for (int c = 0; c < kNumCoords; ++c)
+      if (res.prepared.speed_derived[static_cast<std::size_t>(c)]) which.emplace_back(kCoordIds[static_cast<std::size_t>(c)]);
+    d["coordinates"] = which;
+    d["method"] = kDerivedSpeedMethod;
+    out["speeds_derived"] = d;
+    warnings.push_back(warning("speeds_derived", "speeds of " + std::to_string(which.size()) +
+                                                     " coordinate(s) were not given and were derived from the coordinates (see speeds_derived)",
+                               nullptr, nullptr));
+  }
+
+  ordered_json muscles = ordered_json::object();
+  for (std::size_t m = 0; m < model.muscles.size(); ++m) {
+    const Muscle& mu = model.muscles[m];
+    ordered_json mj = ordered_json::object();
+    for (Quantity q : req.outputs) {
+      const std::string name(quantityName(q));
+      switch (q) {
+        case Quantity::MtLength: mj[name] = series(n, [&](std::size_t i) { return frames[i].geometry.muscles[m].mt_length_m; }); break;
+        case Quantity::MtShorteningVelocity: mj[name] = series(n, [&](std::size_t i) { return frames[i].geometry.muscles[m].mt_shortening_velocity_m_s; }); break;
+        case Quantity::MomentArms: {
+          ordered_json a = ordered_json::object();
+          for (int c = 0; c < kNumCoords; ++c)
+            if (mu.crosses[static_cast<std::size_t>(c)])
+              a[std::string(kCoordIds[static_cast<std::size_t>(c)])] =
+                  series(n, [&](std::size_t i) { return frames[i].geometry.muscles[m].moment_arm_m[static_cast<std::size_t>(c)]; });
+          mj[name] = a;
+          break;
+        }
+        case Quantity::MomentVectors: {
+          ordered_json a = ordered_json::object();
+          auto mv = [&](std::size_t i) -> const MomentVectors& { return frames[i].geometry.muscles[m].moment_vectors; };
+          if (mu.has_moment_vector[0])
+            for (int k = 0; k < 3; ++k) a[kMomentVectorKeys[static_cast<std::size_t>(k)]] = series(n, [&](std::size_t i) { return mv(i).hip_m[k]; });
+          if (mu.has_moment_vector[1]) a["knee_z"] = series(n, [&](std::size_t i) { return mv(i).knee_z_m; });
+          if (mu.has_moment_vector[2]) {
+            a["ankle_z"] = series(n, [&](std::size_t i) { return mv(i).ankle_z_m; });
+            a["subtalar_x"] = series(n, [&](std::size_t i) { return mv(i).subtalar_x_m; });
+          }
+          mj[name] = a;
+          break;
+        }
+        case Quantity::FiberLength: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].fiber_length_m; }); break;
+        case Quantity::TendonLength: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].tendon_length_m; }); break;
+        case Quantity::TendonStrain: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].tendon_strain; }); break;
+        case Quantity::PennationAngle: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].pennation_angle_rad; }); break;
+        case Quantity::FiberShorteningVelocity: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].fiber_shortening_velocity_m_s; }); break;
+        case Quantity::StaticForce: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].static_force_N; }); break;
+        case Quantity::TendonForce: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].tendon_force_N; }); break;
+        case Quantity::DynamicForce: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].dynamic_force_N; }); break;
+        case Quantity::State: mj[name] = series(n, [&](std::size_t i) { return std::string(toString(frames[i].states[m].state)); }); break;
+        case Quantity::Force: mj[name] = series(n, [&](std::size_t i) { return frames[i].forces.force_N[m]; }); break;
+        case Quantity::Activation:
+          mj[name] = series(n, [&](std::size_t i) {
+            const double d = frames[i].problem.upper_N[m];
+            return d > 0.0 ? frames[i].forces.force_N[m] / d : 0.0;
+          });
+          break;
+      }
+    }
+    muscles[mu.id] = mj;
+    // Warnings of the muscle-state stage, per muscle with the frames concerned.
+    if (req.endpoint != Endpoint::Geometry) {
+      std::vector<std::size_t> strain, velocity, unconverged, stretched;
+      for (std::size_t i = 0; i < n; ++i) {
+        const MuscleState& s = frames[i].states[m];
+        if (s.strain_warning) strain.push_back(i);
+        if (s.velocity_warning) velocity.push_back(i);
+        if (!s.converged) unconverged.push_back(i);
+        if (s.state == FiberState::Overstretched) stretched.push_back(i);
+      }
+      if (!strain.empty())
+        warnings.push_back(warning("tendon_strain_high", "tendon strain at or above " +
+                                                             std::to_string(static_cast<int>(std::lround(100 * model.mt.tendon_strain_warning))) +
+                                                             " % (StatMusc's limit)", &mu.id, &strain));
+      if (!velocity.empty())
+        warnings.push_back(warning("fiber_velocity_above_max", "fiber shortening velocity at or above V^max = 10 L_o^M/s: dynamic force set to 0", &mu.id, &velocity));
+      if (!unconverged.empty())
+        warnings.push_back(warning("equilibrium_not_converged", "fiber-tendon equilibrium residual above 1e-9 F_o^M: values are the solver's last iterate", &mu.id, &unconverged));
+      if (!stretched.empty())
+        warnings.push_back(warning("overstretched", "musculotendon longer than L_s^T + 1.6 L_o^M cos(alpha_0): passive force only (the thesis would report zero)", &mu.id, &stretched));
+    }
+  }
+  out["muscles"] = muscles;
+
+  ordered_json fr = ordered_json::object();
+  if (req.endpoint == Endpoint::Forces && n > 0) {
+    fr["status"] = series(n, [&](std::size_t i) { return std::string(toString(frames[i].forces.status)); });
+    fr["objective"] = series(n, [&](std::size_t i) { return frames[i].forces.objective; });
+    fr["iterations"] = series(n, [&](std::size_t i) { return frames[i].forces.iterations; });
+    fr["max_activation"] = series(n, [&](std::size_t i) { return frames[i].forces.max_activation; });
+    ordered_json resid = ordered_json::object(), reserve = ordered_json::object();
+    const ForceProblem& p0 = frames[0].problem;
+    for (int r = 0; r < p0.rows; ++r) {
+      const std::string key(kCoordIds[static_cast<std::size_t>(p0.coord[static_cast<std::size_t>(r)])]);
+      resid[key] = series(n, [&](std::size_t i) { return frames[i].forces.residual_Nm[static_cast<std::size_t>(r)]; });
+      if (req.options.reserves.enabled)
+        reserve[key] = series(n, [&](std::size_t i) { return frames[i].forces.reserve_torque_Nm[static_cast<std::size_t>(r)]; });
+    }
+    fr["residuals"] = resid;
+    if (req.options.reserves.enabled) fr["reserve_torques"] = reserve;
+    std::vector<std::size_t> infeasible, other, reserved;
+    for (std::size_t i = 0; i < n; ++i) {
+      const FrameStatus s = frames[i].forces.status;
+      if (s == FrameStatus::Infeasible) infeasible.push_back(i);
+      else if (s != FrameStatus::Optimal) other.push_back(i);
+      if (req.options.reserves.enabled)
+        for (int r = 0; r < p0.rows; ++r)
+          if (std::abs(frames[i].forces.reserve_torque_Nm[static_cast<std::size_t>(r)]) > 1e-3) { reserved.push_back(i); break; }
+    }
+    if (!infeasible.empty())
+      warnings.push_back(warning("infeasible_frames", std::to_string(infeasible.size()) +
+                                                          " frame(s) cannot meet their torques with muscle forces within 0 <= F <= F^dyn: "
+                                                          "forces achieve the nearest achievable torque, residuals give the shortfall",
+                                 nullptr, &infeasible));
+    if (!other.empty())
+      warnings.push_back(warning("unsolved_frames", std::to_string(other.size()) + " frame(s) did not reach optimality (see frames.status)", nullptr, &other));
+    if (!reserved.empty())
+      warnings.push_back(warning("reserves_used", std::to_string(reserved.size()) + " frame(s) use more than 1e-3 N m of reserve torque (see frames.reserve_torques)", nullptr, &reserved));
+  }
+  out["frames"] = fr;
+  if (req.endpoint != Endpoint::Forces && req.options_given)
+    warnings.push_back(warning("options_ignored", "options only affect /forces", nullptr, nullptr));
+  out["warnings"] = warnings;
+  return out.dump();
+}
+
+std::string encodeProblem(const Problem& p) {
+  ordered_json j;
+  j["type"] = "about:blank";
+  j["title"] = p.title;
+  j["status"] = p.status;
+  if (!p.detail.empty()) j["detail"] = p.detail;
+  ordered_json errs = ordered_json::array();
+  for (const auto& e : p.errors) errs.push_back({{"pointer", e.pointer}, {"message", e.message}});
+  j["errors"] = errs;
+  return j.dump();
+}
+
+std::string encodeModel(const Model& m) {
+  ordered_json j;
+  j["name"] = m.name;
+  j["description"] = m.description;
+  ordered_json coords = ordered_json::array();
+  for (const auto& c : m.coordinates) coords.push_back({{"id", c.id}, {"range_rad", {c.min_rad, c.max_rad}}});
+  j["coordinates"] = coords;
+  j["torque_coordinates"] = coordKeys(kNumTorqueCoords);
+  ordered_json ms = ordered_json::array();
+  for (const auto& mu : m.muscles) {
+    ordered_json x;
+    x["number"] = mu.number;
+    x["id"] = mu.id;
+    x["name"] = mu.name;
+    x["max_isometric_force_N"] = mu.params.max_isometric_force_N;
+    x["optimal_fiber_length_m"] = mu.params.optimal_fiber_length_m;
+    x["pennation_angle_rad"] = mu.params.pennation_angle_rad;
+    x["tendon_slack_length_m"] = mu.params.tendon_slack_length_m;
+    std::vector<std::string> crossed;
+    for (int c = 0; c < kNumCoords; ++c)
+      if (mu.crosses[static_cast<std::size_t>(c)]) crossed.emplace_back(kCoordIds[static_cast<std::size_t>(c)]);
+    x["coordinates"] = crossed;
+    x["path_points"] = mu.path.size();
+    ms.push_back(x);
+  }
+  j["muscles"] = ms;
+  return j.dump();
+}
+
+std::string encodeHealth(const Model& m, std::size_t threads) {
+  ordered_json j;
+  j["status"] = "ok";
+  j["model"] = m.name;
+  j["muscles"] = m.muscles.size();
+  j["threads"] = threads;
+  return j.dump();
+}
+
+}  // namespace lemmm::server

@@ -1,0 +1,48 @@
+#pragma once
+// A fixed set of worker threads shared by every request, with a bounded task queue. Requests split their
+// frames into tasks; a full queue is reported to the caller (the server answers 503) instead of growing.
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace lemmm::server {
+
+class QueueFull : public std::runtime_error {
+ public:
+  QueueFull() : std::runtime_error("the worker queue is full") {}
+};
+
+class WorkerPool {
+ public:
+  // threads >= 1; queue_capacity >= 1 (tasks waiting, not counting those running).
+  WorkerPool(std::size_t threads, std::size_t queue_capacity);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  [[nodiscard]] std::size_t threadCount() const noexcept { return workers_.size(); }
+  [[nodiscard]] std::size_t queueCapacity() const noexcept { return capacity_; }
+
+  // Enqueues a task; false if the queue is full.
+  bool trySubmit(std::function<void()> task);
+
+  // Runs body(begin, end) over [0, n) split into contiguous chunks on the pool and waits for all of them.
+  // The first exception thrown by a chunk is rethrown here (after every chunk has finished). Throws
+  // QueueFull, before running anything, when the chunks do not fit in the queue.
+  void parallelFor(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body);
+
+ private:
+  void run();
+  std::vector<std::thread> workers_;
+  std::deque<std::function<void()>> queue_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::size_t capacity_;
+  bool stop_ = false;
+};
+
+}  // namespace lemmm::server
