@@ -54,12 +54,8 @@ void computeMuscle(const Muscle& mu, const KinematicsData& k, double knee_rad, c
       const Vec3 ma = r.cross(-e);
       switch (jm) {
         case 0: out.moment_vectors.hip_m = ma; break;  // pelvis axes
-        case 1: out.moment_vectors.knee_z_m = k.R[static_cast<std::size_t>(Body::Femur)].col(2).dot(ma); break;
-        default: {
-          const Vec3 t = k.R[static_cast<std::size_t>(Body::Tibia)].transpose() * ma;
-          out.moment_vectors.ankle_z_m = t.z();
-          out.moment_vectors.subtalar_x_m = t.x();
-        }
+        case 1: out.moment_vectors.knee_m = k.R[static_cast<std::size_t>(Body::Femur)].transpose() * ma; break;
+        default: out.moment_vectors.ankle_m = k.R[static_cast<std::size_t>(Body::Tibia)].transpose() * ma;
       }
     }
   }

@@ -4,7 +4,9 @@
 #include <IpIpoptApplication.hpp>
 #include <IpIpoptData.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <mutex>
 
 #include "optimization_internal.hpp"
@@ -136,13 +138,19 @@ bool runIpopt(const SepProblem& P, bool epigraph, std::array<double, kMaxVars + 
   std::lock_guard<std::mutex> lock(ipoptMutex());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto& opt = *app->Options();
-  opt.SetIntegerValue("print_level", 0);
+  // LEMMM_IPOPT_PRINT_LEVEL=5 shows Ipopt's iterations (debugging aid).
+  const char* pl = std::getenv("LEMMM_IPOPT_PRINT_LEVEL");
+  opt.SetIntegerValue("print_level", pl ? std::atoi(pl) : 0);
   opt.SetStringValue("sb", "yes");
-  opt.SetNumericValue("tol", 1e-11);
-  opt.SetNumericValue("constr_viol_tol", 1e-10);
+  opt.SetNumericValue("tol", 1e-12);
+  opt.SetNumericValue("constr_viol_tol", 1e-12);
+  opt.SetNumericValue("acceptable_tol", 1e-10);
   opt.SetNumericValue("bound_relax_factor", 0.0);  // the bounds are physical: 0 <= F <= F^dyn exactly
   opt.SetStringValue("honor_original_bounds", "yes");
   opt.SetStringValue("mu_strategy", "adaptive");
+  // Activations of small muscles are ~1e-5: a larger objective scale keeps the barrier term mu/x from
+  // biasing them (the agreement target is 1e-6 N).
+  opt.SetNumericValue("obj_scaling_factor", 1e4);
   opt.SetStringValue("jac_c_constant", "yes");
   opt.SetStringValue("jac_d_constant", "yes");
   opt.SetStringValue("hessian_constant", (!epigraph && P.p == 2.0) ? "yes" : "no");
@@ -152,15 +160,23 @@ bool runIpopt(const SepProblem& P, bool epigraph, std::array<double, kMaxVars + 
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
   x = nlp->x;
   iterations = static_cast<int>(nlp->iterations);
-  return st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
+  // "Search direction becoming too small": the iterate no longer changes at machine precision, which for
+  // these convex problems happens at the optimum just above tol (callers check torques and agreement).
+  return st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level ||
+         st == Ipopt::Search_Direction_Becomes_Too_Small;
 }
 
 }  // namespace
 
 bool ipoptSepSolver(const SepProblem& P, const ForceOptions&, std::array<double, kMaxVars>& x, int& iterations) {
-  std::array<double, kMaxVars + 1> xi{};
-  const bool ok = runIpopt(P, false, xi, iterations);
-  for (int j = 0; j < P.n; ++j) x[static_cast<std::size_t>(j)] = xi[static_cast<std::size_t>(j)];
+  std::array<double, kMaxVars> s{};
+  const SepProblem Q = scaleToActivations(P, s);  // Ipopt's tolerances then act on activations of order one
+  std::array<double, kMaxVars + 1> y{};
+  const bool ok = runIpopt(Q, false, y, iterations);
+  for (int j = 0; j < P.n; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    x[uj] = std::clamp(y[uj] * s[uj], P.l[uj], P.u[uj]);  // rounding of y * s must not leave the box
+  }
   return ok;
 }
 
@@ -180,11 +196,16 @@ void solveMinMaxWithIpopt(const ForceProblem& fp, const ForceOptions& o, ForceSo
   SepProblem P;
   std::array<int, kMaxVars> var{};
   makeSep(fp, o2, fp.upper_N, 2.0, P, var);
+  std::array<double, kMaxVars> scale{};
+  const SepProblem Q = scaleToActivations(P, scale);  // activations: the epigraph reads y_i <= t
   std::array<double, kMaxVars + 1> x{};
   int it = 0;
-  const bool ok = runIpopt(P, true, x, it);
+  const bool ok = runIpopt(Q, true, x, it);
   s.force_N.fill(0.0);
-  for (int j = 0; j < P.n; ++j) s.force_N[static_cast<std::size_t>(var[static_cast<std::size_t>(j)])] = x[static_cast<std::size_t>(j)];
+  for (int j = 0; j < P.n; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    s.force_N[static_cast<std::size_t>(var[uj])] = std::clamp(x[uj] * scale[uj], P.l[uj], P.u[uj]);
+  }
   s.iterations = it;
   s.status = ok ? FrameStatus::Optimal : FrameStatus::SolverFailure;
   s.max_activation = 0.0;

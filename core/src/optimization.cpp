@@ -127,6 +127,9 @@ DualResult solveDual(const SepProblem& P, double tol, int max_iterations, const 
     return res;
   }
   DualEval e = evalDual(P, lambda, res.x, D);
+  bool stalled = false;
+  double best = std::numeric_limits<double>::infinity();
+  int sinceBest = 0;
   for (int it = 0; it < max_iterations; ++it) {
     res.iterations = it;
     if (e.r.cwiseAbs().maxCoeff() <= tol) {
@@ -139,11 +142,18 @@ DualResult solveDual(const SepProblem& P, double tol, int max_iterations, const 
       const double d = D[static_cast<std::size_t>(i)];
       if (d != 0.0) H.noalias() += d * P.A.col(i).head(m) * P.A.col(i).head(m).transpose();
     }
-    const double trace = H.trace();
-    const double reg = trace > 0.0 ? 1e-13 * trace / m : 1.0;
-    // Rows with no free variable get a gradient step scaled by the column norms (keeps H positive definite).
-    for (int r = 0; r < m; ++r) H(r, r) += reg;
-    const VecR step = Eigen::LDLT<MatRR>(H).solve(e.r);
+    // Jacobi scaling: the multipliers of different joints differ by orders of magnitude for large p.
+    // A row without any free variable gets a small positive diagonal, keeping H positive definite.
+    double dmax = 0.0;
+    for (int r = 0; r < m; ++r) dmax = std::max(dmax, H(r, r));
+    VecR scale(m);
+    for (int r = 0; r < m; ++r) {
+      if (!(H(r, r) > 1e-300 * std::max(dmax, 1.0))) H(r, r) = dmax > 0.0 ? 1e-12 * dmax : 1.0;
+      scale(r) = 1.0 / std::sqrt(H(r, r));
+    }
+    MatRR Hs = scale.asDiagonal() * H * scale.asDiagonal();
+    for (int r = 0; r < m; ++r) Hs(r, r) += 1e-14;
+    const VecR step = scale.asDiagonal() * Eigen::LDLT<MatRR>(Hs).solve(scale.asDiagonal() * e.r);
     const double slope = e.r.dot(step);
     double t = 1.0;
     std::array<double, kMaxVars> xt{}, Dt{};
@@ -152,20 +162,34 @@ DualResult solveDual(const SepProblem& P, double tol, int max_iterations, const 
     for (int ls = 0; ls < 60; ++ls) {
       const VecR trial = lambda + t * step;
       et = evalDual(P, trial, xt, Dt);
-      if (et.psi >= e.psi + 1e-4 * t * slope || et.r.cwiseAbs().maxCoeff() <= tol) {
+      // Armijo on the dual function; near the solution its increase drops below rounding, where the
+      // residual's decrease decides instead.
+      if (et.psi >= e.psi + 1e-4 * t * slope || et.r.cwiseAbs().maxCoeff() <= tol ||
+          (std::abs(et.psi - e.psi) <= 1e-13 * std::abs(e.psi) && et.r.norm() < e.r.norm())) {
         lambda = trial;
         accepted = true;
         break;
       }
       t *= 0.5;
     }
-    if (!accepted) break;  // no ascent possible at this precision: stalled
+    if (!accepted) {  // no ascent possible at this precision
+      stalled = true;
+      break;
+    }
     e = et;
     res.x = xt;
     D = Dt;
     res.iterations = it + 1;
+    // Stagnation at the precision limit (the forces of large exponents grow like s^(1/(p-1)), infinitely
+    // steep at s = 0, so the last digits of the torques do not follow the Newton model): stop once five
+    // steps in a row have not improved the residual by 10 %.
+    const double rn = e.r.cwiseAbs().maxCoeff();
+    if (rn < 0.9 * best) { best = rn; sinceBest = 0; }
+    else if (rn <= 100.0 * tol && ++sinceBest >= 5) { stalled = true; break; }
   }
-  if (e.r.cwiseAbs().maxCoeff() <= tol) res.converged = true;
+  // Stalled at machine precision (no ascent step exists any more) with the torques met to within 100 tol:
+  // as close as double precision gets for the steep forces of large exponents.
+  if (e.r.cwiseAbs().maxCoeff() <= tol || (stalled && e.r.cwiseAbs().maxCoeff() <= 100.0 * tol)) res.converged = true;
   res.lambda.setZero();
   res.lambda.head(m) = lambda;
   res.residual_inf = e.r.cwiseAbs().maxCoeff();
@@ -334,23 +358,22 @@ void solveInfeasible(const ForceProblem& fp, const ForceOptions& o, double p, co
   s.status = ok ? FrameStatus::Infeasible : FrameStatus::IterationLimit;
 }
 
-// Warm start for p != 2: the p = 2 solution's multipliers refitted to p c_i x_i^(p-1) on its free muscles.
-bool warmStart(const ForceProblem& fp, const ForceOptions& o, const SepProblem& P, detail::VecRMax& lambda, int& it) {
-  SepProblem P2;
-  std::array<int, kMaxVars> var2{};
-  detail::makeSep(fp, o, fp.upper_N, 2.0, P2, var2);
-  const detail::DualResult d2 = detail::solveDual(P2, o.torque_tolerance_Nm, 30, nullptr);
-  it += d2.iterations;
+}  // namespace
+
+namespace detail {
+// Multipliers for exponent P.p that fit a feasible force vector x: least squares of a_i . lambda =
+// p c_i x_i^(p-1) over the muscles strictly inside their bounds.
+bool fitMultipliers(const SepProblem& P, const std::array<double, kMaxVars>& x, detail::VecRMax& lambda) {
   using MatVR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxVars, kMaxRows>;
   MatVR M(P.n, P.m);
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxVars, 1> g(P.n);
   int rows = 0;
   for (int j = 0; j < P.n; ++j) {
     const auto uj = static_cast<std::size_t>(j);
-    const double x = d2.x[uj];
-    if (x != 0.0 && x < P.u[uj]) {
+    const double xj = x[uj];
+    if (xj != 0.0 && xj < P.u[uj]) {
       M.row(rows) = P.A.col(j).head(P.m).transpose();
-      g(rows) = P.p * P.c[uj] * std::pow(std::abs(x), P.p - 1.0) * (x < 0 ? -1.0 : 1.0);
+      g(rows) = P.p * P.c[uj] * std::pow(std::abs(xj), P.p - 1.0) * (xj < 0 ? -1.0 : 1.0);
       ++rows;
     }
   }
@@ -359,6 +382,92 @@ bool warmStart(const ForceProblem& fp, const ForceOptions& o, const SepProblem& 
   lambda.head(P.m) = M.topRows(rows).colPivHouseholderQr().solve(g.head(rows));
   return true;
 }
+
+}  // namespace detail
+
+namespace detail {
+
+// The dual Newton method for any exponent p > 1. For p != 2 the dual is far from quadratic (for p = 10
+// the forces go as s^(1/9)), so Newton starts from the p = 2 problem with the same scales and follows the
+// exponent in steps of at most 0.5, refitting the multipliers at each step (continuation in p).
+SepProblem scaleToActivations(const SepProblem& P, std::array<double, kMaxVars>& s) {
+  SepProblem Q = P;
+  for (int j = 0; j < P.n; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    s[uj] = std::isfinite(P.u[uj]) ? P.u[uj] : std::pow(P.c[uj], -1.0 / P.p);
+    Q.c[uj] = P.c[uj] * std::pow(s[uj], P.p);
+    Q.l[uj] = std::isfinite(P.l[uj]) ? P.l[uj] / s[uj] : P.l[uj];
+    Q.u[uj] = std::isfinite(P.u[uj]) ? P.u[uj] / s[uj] : P.u[uj];
+    Q.A.col(j) = P.A.col(j) * s[uj];
+  }
+  for (int r = 0; r < P.m; ++r) {
+    const double rmax = Q.A.row(r).head(P.n).cwiseAbs().maxCoeff();
+    if (rmax > 0.0) {
+      Q.A.row(r) /= rmax;
+      Q.b(r) /= rmax;
+    }
+  }
+  return Q;
+}
+
+DualResult solveDualContinuation(const SepProblem& Pin, double tol, int iterations, int& total) {
+  if (Pin.p == 2.0 || Pin.m == 0) {
+    const DualResult d = solveDual(Pin, tol, iterations, nullptr);
+    total += d.iterations;
+    return d;
+  }
+  // Weights 1/d^p span 30 orders of magnitude for p = 10: solve in activations, rows normalised, with the
+  // torque tolerance scaled like the rows (then checked on the unscaled torques below).
+  std::array<double, kMaxVars> sc{};
+  const SepProblem P = scaleToActivations(Pin, sc);
+  double rowmin = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < Pin.m; ++r) {
+    double rmax = 0.0;
+    for (int j = 0; j < Pin.n; ++j) rmax = std::max(rmax, std::abs(Pin.A(r, j) * sc[static_cast<std::size_t>(j)]));
+    if (rmax > 0.0) rowmin = std::min(rowmin, 1.0 / rmax);
+  }
+  if (std::isfinite(rowmin)) tol *= rowmin;
+  struct Unscale {
+    const SepProblem& P0;
+    const std::array<double, kMaxVars>& s;
+    DualResult operator()(DualResult d) const {
+      for (int j = 0; j < P0.n; ++j) {
+        const auto uj = static_cast<std::size_t>(j);
+        d.x[uj] = std::clamp(d.x[uj] * s[uj], P0.l[uj], P0.u[uj]);
+      }
+      d.residual_inf = 0.0;
+      for (int r = 0; r < P0.m; ++r) {  // plain loops: GCC 12 misreads Eigen's head(m) on fixed vectors
+        double v = P0.b(r);
+        for (int j = 0; j < P0.n; ++j) v -= P0.A(r, j) * d.x[static_cast<std::size_t>(j)];
+        d.residual_inf = std::max(d.residual_inf, std::abs(v));
+      }
+      return d;
+    }
+  } unscale{Pin, sc};
+  SepProblem Q = P;
+  auto withExponent = [&](double pk) {
+    Q.p = pk;
+    for (int j = 0; j < P.n; ++j) Q.c[static_cast<std::size_t>(j)] = std::pow(P.c[static_cast<std::size_t>(j)], pk / P.p);
+  };
+  withExponent(2.0);
+  DualResult d = solveDual(Q, std::max(tol, 1e-6), iterations, nullptr);
+  total += d.iterations;
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(P.p - 2.0) / 0.5)));
+  for (int k = 1; k <= steps; ++k) {
+    const bool last = k == steps;
+    if (last) Q = P;
+    else withExponent(2.0 + (P.p - 2.0) * k / steps);
+    VecRMax lambda0;
+    const bool warm = fitMultipliers(Q, d.x, lambda0);
+    d = solveDual(Q, last ? tol : std::max(tol, 1e-6), iterations, warm ? &lambda0 : nullptr);
+    total += d.iterations;
+  }
+  return unscale(d);
+}
+
+}  // namespace detail
+
+namespace {
 
 // Min-max activation: t* = min max_i F_i / F^dyn_i by bisection on the achievability of T with bounds
 // t F^dyn, then the tie-break that makes the forces unique: minimise sum (F_i / F^dyn_i)^2 with every
@@ -458,9 +567,9 @@ void makeSep(const ForceProblem& fp, const ForceOptions& o, const std::array<dou
 }
 
 bool dualSepSolver(const SepProblem& P, const ForceOptions& o, std::array<double, kMaxVars>& x, int& iterations) {
-  const DualResult d = solveDual(P, o.torque_tolerance_Nm, std::max(o.max_iterations, 200), nullptr);
+  iterations = 0;
+  const DualResult d = solveDualContinuation(P, o.torque_tolerance_Nm, std::max(o.max_iterations, 200), iterations);
   x = d.x;
-  iterations = d.iterations;
   return d.converged;
 }
 
@@ -531,10 +640,7 @@ void solveFrameWith(const ForceProblem& fp, const ForceOptions& o, SepSolver sol
   DualResult d;
   if (dual) {
     // Fast path: a few dual Newton iterations settle almost every frame.
-    VecRMax lambda0;
-    const bool warm = p != 2.0 && P.m > 0 && warmStart(fp, o, P, lambda0, s.iterations);
-    d = solveDual(P, o.torque_tolerance_Nm, 30, warm ? &lambda0 : nullptr);
-    s.iterations += d.iterations;
+    d = solveDualContinuation(P, o.torque_tolerance_Nm, 30, s.iterations);
     if (d.converged) {
       scatter(P, var, d.x, s);
       s.status = FrameStatus::Optimal;
@@ -553,9 +659,15 @@ void solveFrameWith(const ForceProblem& fp, const ForceOptions& o, SepSolver sol
   std::array<double, kMaxVars> x{};
   bool ok;
   if (dual) {
-    const VecRMax l0 = d.lambda;
-    d = solveDual(P, o.torque_tolerance_Nm, std::max(o.max_iterations, 200), &l0);
-    s.iterations += d.iterations;
+    // Feasible but slow: again, with a larger iteration budget per stage. (For p != 2 the multipliers of the
+    // fast attempt belong to the scaled problem, so it restarts rather than continues.)
+    if (P.p == 2.0) {
+      const VecRMax l0 = d.lambda;
+      d = solveDual(P, o.torque_tolerance_Nm, std::max(o.max_iterations, 200), &l0);
+      s.iterations += d.iterations;
+    } else {
+      d = solveDualContinuation(P, o.torque_tolerance_Nm, std::max(o.max_iterations, 200), s.iterations);
+    }
     x = d.x;
     ok = d.converged;
   } else {

@@ -33,6 +33,14 @@ struct DualResult {
 // Newton steps on its gradient b - A x(lambda) with Armijo backtracking.
 DualResult solveDual(const SepProblem& P, double tol, int max_iterations, const VecRMax* lambda0) noexcept;
 
+// The same problem in scaled variables y_j = x_j / s_j, with s_j the upper bound (F^dyn) of a muscle and
+// the optimal torque of a reserve (activations of order one, weights c_j s_j^p of order one), rows scaled to
+// unit largest coefficient. x = s * y.
+SepProblem scaleToActivations(const SepProblem& P, std::array<double, kMaxVars>& s);
+
+// solveDual for any exponent p > 1, by continuation in p from p = 2 (adds the iterations to `total`).
+DualResult solveDualContinuation(const SepProblem& P, double tol, int iterations, int& total);
+
 // A solver of separable problems: fills x, returns convergence, counts iterations.
 using SepSolver = bool (*)(const SepProblem& P, const ForceOptions& o, std::array<double, kMaxVars>& x, int& iterations);
 bool dualSepSolver(const SepProblem& P, const ForceOptions& o, std::array<double, kMaxVars>& x, int& iterations);

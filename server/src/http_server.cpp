@@ -59,6 +59,18 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
   const std::size_t connections = std::max<std::size_t>(cfg.connection_threads, 4);
   svr.new_task_queue = [connections] { return new httplib::ThreadPool(connections); };
   svr.set_payload_max_length(cfg.max_body_bytes);
+  svr.set_tcp_nodelay(true);  // small responses on kept-alive connections would otherwise wait ~40 ms (Nagle)
+  // Bodies must announce their length: cpp-httplib does not apply the payload limit to chunked uploads,
+  // so they are refused before any byte of the body is read.
+  svr.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
+    if (req.method != "POST") return httplib::Server::HandlerResponse::Unhandled;
+    if (req.has_header("Transfer-Encoding") || !req.has_header("Content-Length")) {
+      sendProblem(res, simpleProblem(411, "Length required",
+                                     "send the trial with a Content-Length header (chunked transfer encoding is not accepted)"));
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
 
   auto compute_endpoint = [&](Endpoint ep) {
     return [&, ep](const httplib::Request& req, httplib::Response& res) {

@@ -13,6 +13,10 @@ using ordered_json = nlohmann::ordered_json;
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMaxReportedErrors = 50;
+constexpr double kMaxSpeed_rad_s = 1000.0;  // 57 000 deg/s
+constexpr double kMaxTorque_Nm = 1e5;
+constexpr double kMaxAbsTime_s = 1e6;
+constexpr double kMinTimeStep_s = 1e-6;
 
 constexpr std::array<std::string_view, kNumQuantities> kQuantityNames = {
     "mt_length", "mt_shortening_velocity", "moment_arms", "moment_vectors", "fiber_length", "tendon_length",
@@ -204,16 +208,97 @@ void decodeOptions(const json& o, Request& r, Errors& err) {
 
 }  // namespace
 
+namespace {
+
+// Re-reads a body that failed to parse, tracking the JSON pointer of the value being read, so that the
+// error can point at it (a number beyond the range of double, or the place where the syntax breaks).
+class PointerTracker : public nlohmann::json_sax<json> {
+ public:
+  [[nodiscard]] std::string pointer() const {
+    std::string p;
+    for (const auto& f : stack_) {
+      if (f.array ? f.count == 0 : f.key.empty() && !f.hasKey) break;
+      p += "/" + (f.array ? std::to_string(f.count - 1) : escapePointerToken(f.key));
+    }
+    return p;
+  }
+  bool overflow = false;
+  std::string message;
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override {
+    value();
+    stack_.push_back({false, 0, {}, false});
+    return true;
+  }
+  bool key(string_t& k) override {
+    stack_.back().key = k;
+    stack_.back().hasKey = true;
+    return true;
+  }
+  bool end_object() override {
+    stack_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) override {
+    value();
+    stack_.push_back({true, 0, {}, false});
+    return true;
+  }
+  bool end_array() override {
+    stack_.pop_back();
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& ex) override {
+    overflow = ex.id == 406;  // out_of_range.406: number overflow
+    message = ex.what();
+    // The failing value was not reported: count it, so that the pointer names it.
+    value();
+    return false;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t count;  // elements seen so far (arrays)
+    std::string key;    // current key (objects)
+    bool hasKey;
+  };
+  bool value() {
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().count;
+    return true;
+  }
+  std::vector<Frame> stack_;
+};
+
+}  // namespace
+
 Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view body) {
   json doc;
   try {
     doc = json::parse(body.begin(), body.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    PointerTracker tracker;
+    json::sax_parse(body.begin(), body.end(), &tracker);
     Problem p;
-    p.status = 400;
-    p.title = "Malformed JSON";
-    p.detail = std::string("The request body is not valid JSON: ") + e.what();
-    p.errors.push_back({"", "not valid JSON (byte " + std::to_string(e.byte) + ")"});
+    if (tracker.overflow) {
+      // Well-formed JSON, but a number no double can hold: an invalid value, like any non-finite one.
+      p.status = 422;
+      p.title = "The trial is not valid";
+      p.detail = "a number in the body is beyond the range of double precision";
+      p.errors.push_back({tracker.pointer(), "must be a finite number (overflows double precision)"});
+    } else {
+      p.status = 400;
+      p.title = "Malformed JSON";
+      p.detail = std::string("The request body is not valid JSON: ") + e.what();
+      p.errors.push_back({tracker.pointer(), "not valid JSON here: " + tracker.message});
+    }
     throw RequestError(std::move(p));
   }
   Errors err;
@@ -294,13 +379,39 @@ Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view bo
   readBlock("speeds", kNumCoords, angleScale, r.trial.speeds_rad_s, "coordinate", speedGiven);
   readBlock("torques", kNumTorqueCoords, 1.0, r.trial.torques_Nm, "torque coordinate", unusedGiven);
 
+  // Physical plausibility limits (docs/api.md): far beyond human motion, they keep every computed
+  // quantity finite.
+  auto limit = [&](const auto& series, const char* block, int count, double maxAbs, const char* unit) {
+    for (int c = 0; c < count; ++c) {
+      const auto& v = series[static_cast<std::size_t>(c)];
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (std::abs(v[i]) > maxAbs) {
+          std::ostringstream m;
+          m << "magnitude above the limit of " << maxAbs << " " << unit;
+          err.add(std::string("/") + block + "/" + std::string(kCoordIds[static_cast<std::size_t>(c)]) + "/" + std::to_string(i), m.str());
+        }
+    }
+  };
+  limit(r.trial.speeds_rad_s, "speeds", kNumCoords, kMaxSpeed_rad_s, "rad/s");
+  limit(r.trial.torques_Nm, "torques", kNumTorqueCoords, kMaxTorque_Nm, "N m");
+  if (timeOk)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::abs(r.trial.time_s[i]) > kMaxAbsTime_s) {
+        err.add("/time/" + std::to_string(i), "magnitude above the limit of 1e6 s");
+        timeOk = false;
+      } else if (i > 0 && r.trial.time_s[i] - r.trial.time_s[i - 1] < kMinTimeStep_s) {
+        err.add("/time/" + std::to_string(i), "time step below the limit of 1e-6 s");
+        timeOk = false;
+      }
+    }
+
   // Speeds for coordinates the trial does not give, and speeds that cannot be derived.
   for (int c = 0; c < kNumCoords; ++c) {
     const auto uc = static_cast<std::size_t>(c);
     if (speedGiven[uc] && !coordGiven[uc])
       err.add("/speeds/" + std::string(kCoordIds[uc]),
               "speed given for a coordinate that /coordinates does not give (an absent coordinate is zero)");
-    if (timeOk && n == 1 && coordGiven[uc] && !speedGiven[uc])
+    if (timeOk && n == 1 && r.trial.coordinates_rad[uc].size() == 1 && !speedGiven[uc])
       err.add("/speeds/" + std::string(kCoordIds[uc]),
               "missing: with a single frame the speed of a given coordinate cannot be derived from the coordinates");
   }
@@ -417,7 +528,7 @@ std::string encodeResponse(const Model& model, const Request& req, const Compute
     units["frames.objective"] = "1";
     units["frames.max_activation"] = "1";
     units["frames.residuals"] = "N m";
-    units["frames.reserve_torques"] = "N m";
+    if (req.options.reserves.enabled) units["frames.reserve_torques"] = "N m";
   }
   out["units"] = units;
 
@@ -469,10 +580,10 @@ std::string encodeResponse(const Model& model, const Request& req, const Compute
           auto mv = [&](std::size_t i) -> const MomentVectors& { return frames[i].geometry.muscles[m].moment_vectors; };
           if (mu.has_moment_vector[0])
             for (int k = 0; k < 3; ++k) a[kMomentVectorKeys[static_cast<std::size_t>(k)]] = series(n, [&](std::size_t i) { return mv(i).hip_m[k]; });
-          if (mu.has_moment_vector[1]) a["knee_z"] = series(n, [&](std::size_t i) { return mv(i).knee_z_m; });
+          if (mu.has_moment_vector[1]) a["knee_z"] = series(n, [&](std::size_t i) { return mv(i).knee_m.z(); });
           if (mu.has_moment_vector[2]) {
-            a["ankle_z"] = series(n, [&](std::size_t i) { return mv(i).ankle_z_m; });
-            a["subtalar_x"] = series(n, [&](std::size_t i) { return mv(i).subtalar_x_m; });
+            a["ankle_z"] = series(n, [&](std::size_t i) { return mv(i).ankle_m.z(); });
+            a["subtalar_x"] = series(n, [&](std::size_t i) { return mv(i).ankle_m.x(); });
           }
           mj[name] = a;
           break;

@@ -1,5 +1,8 @@
 #include "service.hpp"
 
+#include <cmath>
+#include <stdexcept>
+
 namespace lemmm::server {
 
 ComputeResult compute(const Model& model, WorkerPool& pool, const Request& req) {
@@ -16,6 +19,25 @@ ComputeResult compute(const Model& model, WorkerPool& pool, const Request& req) 
     for (std::size_t i = b; i < e; ++i)
       computeFrame(model, res.prepared.frames[i], last, frameTorques(req.trial, i), req.options, res.frames[i]);
   });
+  // Safety net: the input limits keep every result finite; should one not be, fail loudly (500) rather
+  // than return nulls.
+  for (std::size_t i = 0; i < n; ++i) {
+    const FrameOutput& f = res.frames[i];
+    bool ok = std::isfinite(f.geometry.kin.theta5_rad);
+    for (std::size_t k = 0; k < model.muscles.size() && ok; ++k) {
+      const auto& g = f.geometry.muscles[k];
+      ok = std::isfinite(g.mt_length_m) && std::isfinite(g.mt_shortening_velocity_m_s);
+      for (double a : g.moment_arm_m) ok = ok && std::isfinite(a);
+      if (last >= Stage::MuscleState) {
+        const auto& s = f.states[k];
+        ok = ok && std::isfinite(s.fiber_length_m) && std::isfinite(s.fiber_shortening_velocity_m_s) &&
+             std::isfinite(s.dynamic_force_N) && std::isfinite(s.tendon_strain);
+      }
+      if (last == Stage::Forces) ok = ok && std::isfinite(f.forces.force_N[k]);
+    }
+    for (double q : res.prepared.frames[i].qdot_rad_s) ok = ok && std::isfinite(q);
+    if (!ok) throw std::runtime_error("non-finite result at frame " + std::to_string(i) + "; please report the trial");
+  }
   return res;
 }
 

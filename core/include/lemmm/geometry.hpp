@@ -7,11 +7,11 @@
 
 namespace lemmm {
 
+// ma = r x u (Eq. 4.22). The API reports hip_x/y/z, knee_z, ankle_z (= ankle.z) and subtalar_x (= ankle.x).
 struct MomentVectors {
-  Vec3 hip_m = Vec3::Zero();  // about the femur origin, pelvis axes: hip_x, hip_y, hip_z
-  double knee_z_m = 0.0;      // about the tibia origin, femur axes
-  double ankle_z_m = 0.0;     // about the talus origin, tibia axes, z component
-  double subtalar_x_m = 0.0;  // same vector, x component
+  Vec3 hip_m = Vec3::Zero();    // about the femur origin, pelvis axes
+  Vec3 knee_m = Vec3::Zero();   // about the tibia origin, femur axes
+  Vec3 ankle_m = Vec3::Zero();  // about the talus origin, tibia axes (ankle and subtalar, as the thesis does)
 };
 
 struct MuscleGeometry {

@@ -1,0 +1,6 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(unit)
+if(LEMMM_BUILD_SERVER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/contract/CMakeLists.txt)
+  add_subdirectory(contract)
+endif()

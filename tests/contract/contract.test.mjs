@@ -1,0 +1,488 @@
+// Live contract tests of lemmm-server against api/openapi.yaml. Every answer is validated against the
+// contract by lib/client.mjs (status documented for the operation, media type documented for the status,
+// body valid against the schema); the tests below then check what a schema cannot say.
+import assert from 'node:assert/strict';
+import { isDeepStrictEqual } from 'node:util';
+import { after, before, describe, test } from 'node:test';
+
+import YAML from 'yaml';
+
+import { makeClient } from './lib/client.mjs';
+import { serverForTests, TRIAL, TRIAL_TEXT } from './lib/context.mjs';
+import {
+  SPEC,
+  SPEC_TEXT,
+  componentValidator,
+  deref,
+  enumOf,
+  formatErrors,
+  requestExamples,
+  requestSchemaValidator,
+  responseExamples,
+  validatorFor,
+} from './lib/openapi.mjs';
+
+let server;
+let api;
+let model; // GET /model
+
+before(async () => {
+  server = await serverForTests();
+  api = makeClient(server.baseUrl);
+  model = (await api.get('/model')).body;
+});
+after(async () => {
+  await server?.stop();
+});
+
+const COORDS = enumOf('CoordinateId');
+const TORQUE_COORDS = enumOf('TorqueCoordinateId');
+const MUSCLES = enumOf('MuscleId');
+const QUANTITIES = enumOf('Quantity');
+const ENDPOINT_QUANTITIES = {
+  '/geometry': enumOf('GeometryQuantity'),
+  '/muscle-state': enumOf('MuscleStateQuantity'),
+  '/forces': QUANTITIES,
+};
+// What the server returns when `outputs` is absent (the /forces default is documented in the spec's
+// description of POST /forces).
+const DEFAULT_OUTPUTS = {
+  '/geometry': ENDPOINT_QUANTITIES['/geometry'],
+  '/muscle-state': ENDPOINT_QUANTITIES['/muscle-state'],
+  '/forces': ['dynamic_force', 'force', 'activation'],
+};
+const N_FRAMES = TRIAL.time.length;
+
+// ------------------------------------------------------------------------------------------ helpers
+
+/** Pointers (RFC 6901) of every null or non-finite number in a JSON value. */
+function nonFinite(value, ptr = '', out = []) {
+  if (value === null) out.push(ptr);
+  else if (typeof value === 'number') {
+    if (!Number.isFinite(value)) out.push(ptr);
+  } else if (Array.isArray(value)) value.forEach((v, i) => nonFinite(v, `${ptr}/${i}`, out));
+  else if (typeof value === 'object') for (const [k, v] of Object.entries(value)) nonFinite(v, `${ptr}/${k.replace(/~/g, '~0').replace(/\//g, '~1')}`, out);
+  return out;
+}
+
+/** [pointer, length] of every array of scalars below `value`. */
+function leafSeries(value, ptr, out = []) {
+  if (Array.isArray(value)) out.push([ptr, value.length]);
+  else if (value && typeof value === 'object') for (const [k, v] of Object.entries(value)) leafSeries(v, `${ptr}/${k}`, out);
+  return out;
+}
+
+function pointers(res) {
+  return res.body.errors.map((e) => e.pointer);
+}
+
+function assertRequestValid(path, body) {
+  const validate = requestSchemaValidator('POST', path);
+  assert.ok(validate(body), `the contract rejects a request the server accepts (POST ${path}):\n${formatErrors(validate.errors)}`);
+}
+
+function assertRequestInvalid(path, body) {
+  const validate = requestSchemaValidator('POST', path);
+  assert.ok(!validate(body), `the contract's request schema of POST ${path} accepts a body the server rejects: ${JSON.stringify(body).slice(0, 200)}`);
+}
+
+const post = (path, body, opts) => api.post(path, body, opts);
+
+/** The checks every 200 of a compute endpoint must pass beyond its schema. */
+function checkComputeResponse(path, request, res, { frames, outputs }) {
+  const b = res.body;
+  assert.equal(b.endpoint, path);
+  assert.equal(b.time.length, frames);
+  assert.deepEqual(b.time, request.time, 'time is echoed');
+  // 43 muscles, in the thesis' order, as GET /model lists them.
+  assert.deepEqual(Object.keys(b.muscles), model.muscles.map((m) => m.id));
+  // Exactly the selected quantities, in canonical order, and a unit for each.
+  const canonical = QUANTITIES.filter((q) => outputs.includes(q));
+  for (const [id, m] of Object.entries(b.muscles)) assert.deepEqual(Object.keys(m), canonical, `quantities of ${id}`);
+  const unitKeys = Object.keys(b.units).filter((k) => !['time', 'coordinates', 'speeds'].includes(k) && !k.startsWith('frames.'));
+  assert.deepEqual(unitKeys, canonical, 'units lists the quantities returned');
+  // Moment arms exactly on the coordinates each muscle crosses; moment vectors for the joints crossed.
+  for (const mm of model.muscles) {
+    const m = b.muscles[mm.id];
+    if (m.moment_arms) assert.deepEqual(Object.keys(m.moment_arms), mm.coordinates, `moment_arms keys of ${mm.id}`);
+    if (m.moment_vectors) {
+      const expect = [];
+      if (mm.coordinates.some((c) => c.startsWith('hip_'))) expect.push('hip_x', 'hip_y', 'hip_z');
+      if (mm.coordinates.includes('knee_angle')) expect.push('knee_z');
+      if (mm.coordinates.includes('ankle_angle') || mm.coordinates.includes('subtalar_angle')) expect.push('ankle_z', 'subtalar_x');
+      assert.deepEqual(Object.keys(m.moment_vectors), expect, `moment_vectors keys of ${mm.id}`);
+    }
+  }
+  // Every series has one value per frame.
+  const series = [
+    ...leafSeries(b.coordinates, '/coordinates'),
+    ...leafSeries(b.speeds, '/speeds'),
+    ...leafSeries(b.muscles, '/muscles'),
+    ...leafSeries(b.frames, '/frames'),
+  ];
+  const wrong = series.filter(([, n]) => n !== frames);
+  assert.deepEqual(wrong, [], `series without ${frames} values`);
+  // Nothing null or non-finite anywhere.
+  assert.deepEqual(nonFinite(b), [], 'null or non-finite values in the response');
+  // Warnings name frames that exist.
+  for (const w of b.warnings) for (const f of w.frames ?? []) assert.ok(f < frames, `warning ${w.code} names frame ${f}`);
+}
+
+// A short valid trial in the joint convention (speeds given, so nothing is derived).
+function shortTrial(extra = {}) {
+  return {
+    time: [0, 0.01, 0.02],
+    coordinates: { hip_flexion: [0.1, 0.12, 0.14], knee_angle: [-0.5, -0.55, -0.6], ankle_angle: [0.05, 0.04, 0.03] },
+    speeds: { hip_flexion: [2, 2, 2], knee_angle: [-5, -5, -5], ankle_angle: [-1, -1, -1] },
+    ...extra,
+  };
+}
+const ONE_FRAME_TORQUE = { time: [0], torques: { knee_angle: [5] } };
+
+// ------------------------------------------------------------------------------------------ the contract itself
+
+describe('the contract document', () => {
+  test('every request example is valid for its operation and answered 200', async () => {
+    const examples = requestExamples();
+    assert.ok(examples.length >= 3, 'an example for each POST request');
+    for (const path of ['/geometry', '/muscle-state', '/forces']) assert.ok(examples.some((e) => e.path === path), `an example for POST ${path}`);
+    for (const ex of examples) {
+      assertRequestValid(ex.path, ex.value);
+      const res = await post(ex.path, ex.value);
+      assert.equal(res.status, 200, `example ${ex.name} of ${ex.path}: ${res.text.slice(0, 300)}`);
+      checkComputeResponse(ex.path, ex.value, res, { frames: ex.value.time.length, outputs: ex.value.outputs ?? DEFAULT_OUTPUTS[ex.path] });
+    }
+  });
+
+  test('every response example matches its schema, and the 422 example is what the server answers', async () => {
+    const examples = responseExamples();
+    assert.ok(examples.some((e) => e.status === '422'), 'a 422 example');
+    for (const ex of examples) {
+      const validate = validatorFor(ex.schema, `example-schema:${ex.method}:${ex.path}:${ex.status}:${ex.media}`);
+      assert.ok(validate(ex.example.value), `example ${ex.name} (${ex.path} ${ex.status}) does not match its schema:\n${formatErrors(validate.errors)}`);
+      const req = ex.example['x-request'];
+      if (req) {
+        const res = await post(req.path, req.body);
+        assert.equal(res.status, ex.example.value.status);
+        assert.deepEqual(res.body, ex.example.value, `the server's answer differs from example ${ex.name}`);
+      }
+    }
+  });
+
+  test('the identifier lists of the contract are those of GET /model', () => {
+    assert.deepEqual(model.coordinates.map((c) => c.id), COORDS);
+    assert.deepEqual(model.torque_coordinates, TORQUE_COORDS);
+    assert.deepEqual(model.muscles.map((m) => m.id), MUSCLES);
+    // The API description numbers the muscles too.
+    for (const m of model.muscles) assert.match(SPEC.info.description, new RegExp(`\\b${m.number} \`${m.id}\``), `info.description numbers ${m.id}`);
+  });
+});
+
+// ------------------------------------------------------------------------------------------ service endpoints
+
+describe('service endpoints', () => {
+  test('GET /healthz → 200 ok', async () => {
+    const res = await api.get('/healthz');
+    assert.equal(res.status, 200);
+    assert.equal(res.body.status, 'ok');
+    assert.equal(res.body.muscles, 43);
+    assert.equal(res.body.threads, server.threads);
+  });
+
+  test('HEAD /healthz → 200 without a body', async () => {
+    const res = await api.call('HEAD', '/healthz');
+    assert.equal(res.status, 200);
+    assert.equal(res.text, '');
+  });
+
+  test('GET /model → 200 with the 43 muscles numbered 1..43', async () => {
+    const res = await api.get('/model');
+    assert.equal(res.status, 200);
+    assert.equal(res.body.muscles.length, 43);
+    assert.deepEqual(res.body.muscles.map((m) => m.number), Array.from({ length: 43 }, (_, i) => i + 1));
+    assert.equal(new Set(res.body.muscles.map((m) => m.id)).size, 43);
+    for (const c of res.body.coordinates) assert.ok(c.range_rad[0] < c.range_rad[1], `range of ${c.id}`);
+    for (const m of res.body.muscles) assert.deepEqual(m.coordinates, COORDS.filter((c) => m.coordinates.includes(c)), `coordinates of ${m.id} in coordinate order`);
+  });
+
+  test('GET /openapi.yaml → 200 application/yaml, the same document as api/openapi.yaml', async () => {
+    const res = await api.get('/openapi.yaml');
+    assert.equal(res.status, 200);
+    assert.equal(res.contentType, 'application/yaml');
+    assert.ok(isDeepStrictEqual(YAML.parse(res.text), YAML.parse(SPEC_TEXT)), `the served contract (${res.text.length} bytes) differs from api/openapi.yaml (${SPEC_TEXT.length} bytes): rebuild lemmm-server`);
+  });
+});
+
+// ------------------------------------------------------------------------------------------ the bundled trial
+
+describe('the bundled trial (data/trials/winter_gait.json)', () => {
+  test('is a valid request for every endpoint', () => {
+    for (const p of ['/geometry', '/muscle-state', '/forces']) assertRequestValid(p, TRIAL);
+  });
+
+  for (const path of ['/geometry', '/muscle-state', '/forces']) {
+    test(`POST ${path} → 200, 43 muscles, ${N_FRAMES} frames in every series, no null or NaN`, async () => {
+      const res = await api.call('POST', path, { body: TRIAL_TEXT });
+      assert.equal(res.status, 200);
+      assert.equal(res.contentType, 'application/json');
+      assert.equal(Object.keys(res.body.muscles).length, 43);
+      checkComputeResponse(path, TRIAL, res, { frames: N_FRAMES, outputs: DEFAULT_OUTPUTS[path] });
+      assert.equal(res.body.speeds_derived, undefined, 'the trial gives every speed');
+      assert.deepEqual(Object.keys(res.body.coordinates), [...COORDS, 'patella_angle']);
+      if (path === '/forces') {
+        const fr = res.body.frames;
+        assert.equal(fr.status.length, N_FRAMES);
+        assert.deepEqual(Object.keys(fr.residuals), Object.keys(TRIAL.torques), 'one residual series per given torque');
+        assert.equal(fr.reserve_torques, undefined, 'no reserves unless asked');
+        // Frames that are not optimal are reported in warnings, never silently.
+        const infeasible = fr.status.flatMap((s, i) => (s === 'infeasible' ? [i] : []));
+        const w = res.body.warnings.find((x) => x.code === 'infeasible_frames');
+        assert.deepEqual(w?.frames ?? [], infeasible);
+        const unsolved = fr.status.flatMap((s, i) => (s === 'iteration_limit' || s === 'solver_failure' ? [i] : []));
+        assert.deepEqual(res.body.warnings.find((x) => x.code === 'unsolved_frames')?.frames ?? [], unsolved);
+        // Optimal frames meet their torques.
+        for (const [c, r] of Object.entries(fr.residuals)) r.forEach((v, i) => { if (fr.status[i] === 'optimal') assert.ok(Math.abs(v) < 1e-6, `residual ${c}[${i}] = ${v}`); });
+      }
+    });
+  }
+
+  test('POST /forces with reserves → 200 with frames.reserve_torques for the constrained coordinates', async () => {
+    const body = { ...TRIAL, outputs: ['force'], options: { reserves: { optimal_torque_Nm: 1 }, criterion: { type: 'activation', exponent: 2 } } };
+    assertRequestValid('/forces', body);
+    const res = await post('/forces', body);
+    assert.equal(res.status, 200);
+    checkComputeResponse('/forces', body, res, { frames: N_FRAMES, outputs: ['force'] });
+    assert.deepEqual(Object.keys(res.body.frames.reserve_torques), Object.keys(TRIAL.torques));
+  });
+
+  test('derived speeds are reported in speeds_derived and a warning', async () => {
+    const { speeds, ...noSpeeds } = TRIAL;
+    const body = { ...noSpeeds, outputs: ['mt_shortening_velocity'] };
+    const res = await post('/geometry', body);
+    assert.equal(res.status, 200);
+    checkComputeResponse('/geometry', body, res, { frames: N_FRAMES, outputs: ['mt_shortening_velocity'] });
+    assert.deepEqual(res.body.speeds_derived.coordinates, Object.keys(TRIAL.coordinates));
+    assert.ok(res.body.warnings.some((w) => w.code === 'speeds_derived'));
+  });
+});
+
+// ------------------------------------------------------------------------------------------ outputs
+
+describe('outputs', () => {
+  for (const path of ['/geometry', '/muscle-state', '/forces']) {
+    test(`POST ${path} accepts exactly the quantities the contract lists for it`, async () => {
+      for (const q of QUANTITIES) {
+        const body = { ...ONE_FRAME_TORQUE, outputs: [q] };
+        const res = await post(path, body);
+        if (ENDPOINT_QUANTITIES[path].includes(q)) {
+          assert.equal(res.status, 200, `${q} on ${path}: ${res.text.slice(0, 200)}`);
+          assertRequestValid(path, body);
+          checkComputeResponse(path, body, res, { frames: 1, outputs: [q] });
+        } else {
+          assert.equal(res.status, 422, `${q} on ${path}`);
+          assert.deepEqual(pointers(res), ['/outputs/0'], `${q} on ${path}`);
+          assertRequestInvalid(path, body);
+        }
+      }
+    });
+  }
+
+  test('duplicates are ignored and an empty list returns no quantity', async () => {
+    let res = await post('/geometry', { time: [0], outputs: ['mt_length', 'mt_length'] });
+    assert.equal(res.status, 200);
+    assert.deepEqual(Object.keys(res.body.muscles.soleus), ['mt_length']);
+    res = await post('/geometry', { time: [0], outputs: [] });
+    assert.equal(res.status, 200);
+    assert.deepEqual(Object.keys(res.body.muscles.soleus), []);
+  });
+
+  test('options given to /geometry are validated, then ignored with a warning', async () => {
+    const res = await post('/geometry', { time: [0], outputs: ['mt_length'], options: { solver: 'ipopt' } });
+    assert.equal(res.status, 200);
+    assert.deepEqual(res.body.warnings.map((w) => w.code), ['options_ignored']);
+  });
+
+  test('Content-Type application/json with parameters is accepted', async () => {
+    const res = await api.call('POST', '/geometry', { body: JSON.stringify({ time: [0], outputs: ['mt_length'] }), contentType: 'Application/JSON; charset=utf-8' });
+    assert.equal(res.status, 200);
+  });
+});
+
+// ------------------------------------------------------------------------------------------ invalid trials
+
+// schema: whether the contract's request schema itself rejects the body (false where the rule is one a
+// JSON schema cannot state: lengths, ordering, ranges).
+const INVALID = [
+  { name: 'a non-object body', path: '/geometry', body: [1, 2], status: 422, pointers: [''], schema: true },
+  { name: 'missing time', path: '/geometry', body: { coordinates: {} }, status: 422, pointers: ['/time'], schema: true },
+  { name: 'time not an array', path: '/geometry', body: { time: 3 }, status: 422, pointers: ['/time'], schema: true },
+  { name: 'empty time', path: '/geometry', body: { time: [] }, status: 422, pointers: ['/time'], schema: true },
+  { name: 'non-increasing time', path: '/geometry', body: { time: [0, 0.1, 0.1, 0.3] }, status: 422, pointers: ['/time/2'], schema: false },
+  { name: 'decreasing time', path: '/muscle-state', body: { time: [0, 0.2, 0.1] }, status: 422, pointers: ['/time/2'], schema: false },
+  { name: 'a string in time', path: '/geometry', body: { time: [0, 'a', 2] }, status: 422, pointers: ['/time/1'], schema: true },
+  { name: 'a string in a coordinate series', path: '/geometry', body: { time: [0, 0.1, 0.2], coordinates: { knee_angle: [0, 'x', 0] } }, status: 422, pointers: ['/coordinates/knee_angle/1'], schema: true },
+  { name: 'null in a torque series', path: '/forces', body: { ...shortTrial(), torques: { knee_angle: [1, null, 1] } }, status: 422, pointers: ['/torques/knee_angle/1'], schema: true },
+  { name: 'a series length mismatch', path: '/geometry', body: { time: [0, 0.1, 0.2], coordinates: { hip_flexion: [0, 0.1] } }, status: 422, pointers: ['/coordinates/hip_flexion'], schema: false },
+  { name: 'a torque series length mismatch', path: '/forces', body: { time: [0, 0.1], torques: { knee_angle: [100] } }, status: 422, pointers: ['/torques/knee_angle'], schema: false },
+  { name: 'a series that is not an array', path: '/geometry', body: { time: [0, 0.1], coordinates: { knee_angle: 0 } }, status: 422, pointers: ['/coordinates/knee_angle'], schema: true },
+  { name: 'coordinates not an object', path: '/geometry', body: { time: [0], coordinates: [] }, status: 422, pointers: ['/coordinates'], schema: true },
+  { name: 'an unknown coordinate key', path: '/geometry', body: { time: [0, 0.1, 0.2], coordinates: { knee: [0, 0, 0] } }, status: 422, pointers: ['/coordinates/knee'], schema: true },
+  { name: 'an unknown speed key', path: '/geometry', body: { time: [0, 0.1], speeds: { patella_angle: [0, 0] } }, status: 422, pointers: ['/speeds/patella_angle'], schema: true },
+  { name: 'an unknown torque key (mtp_angle)', path: '/forces', body: { time: [0, 0.1, 0.2], torques: { mtp_angle: [0, 0, 0] } }, status: 422, pointers: ['/torques/mtp_angle'], schema: true },
+  { name: 'torques not an object', path: '/forces', body: { time: [0, 0.1], torques: [1] }, status: 422, pointers: ['/torques'], schema: true },
+  { name: 'an unknown top-level key', path: '/geometry', body: { time: [0, 0.1, 0.2], foo: 1 }, status: 422, pointers: ['/foo'], schema: true },
+  { name: 'a key that needs pointer escaping', path: '/geometry', body: { time: [0], 'a/b~c': 1 }, status: 422, pointers: ['/a~1b~0c'], schema: true },
+  { name: 'an unknown units.angle', path: '/geometry', body: { time: [0, 0.1, 0.2], units: { angle: 'grad' } }, status: 422, pointers: ['/units/angle'], schema: true },
+  { name: 'an unknown units key', path: '/geometry', body: { time: [0], units: { time: 's' } }, status: 422, pointers: ['/units/time'], schema: true },
+  { name: 'units not an object', path: '/geometry', body: { time: [0], units: 'deg' }, status: 422, pointers: ['/units'], schema: true },
+  { name: 'an unknown foot_angles', path: '/geometry', body: { time: [0, 0.1, 0.2], foot_angles: 'shank' }, status: 422, pointers: ['/foot_angles'], schema: true },
+  { name: 'a coordinate out of range (rad)', path: '/geometry', body: { time: [0, 0.1, 0.2], coordinates: { knee_angle: [0, 1.0, 0] } }, status: 422, pointers: ['/coordinates/knee_angle/1'], schema: false },
+  { name: 'a coordinate out of range (deg)', path: '/muscle-state', body: { time: [0], units: { angle: 'deg' }, coordinates: { hip_flexion: [125] }, speeds: { hip_flexion: [0] } }, status: 422, pointers: ['/coordinates/hip_flexion/0'], schema: false },
+  { name: 'a film-plane angle beyond 90 degrees', path: '/geometry', body: { time: [0], foot_angles: 'film', coordinates: { ankle_angle: [1.6] }, speeds: { ankle_angle: [0] } }, status: 422, pointers: ['/coordinates/ankle_angle/0'], schema: false },
+  { name: 'a speed for a coordinate not given', path: '/geometry', body: { time: [0, 0.1], speeds: { knee_angle: [0, 0] } }, status: 422, pointers: ['/speeds/knee_angle'], schema: false },
+  { name: 'a single frame without the speed of a given coordinate', path: '/geometry', body: { time: [0], coordinates: { knee_angle: [-0.5] } }, status: 422, pointers: ['/speeds/knee_angle'], schema: false },
+  { name: '/forces without torques', path: '/forces', body: { time: [0, 0.1, 0.2] }, status: 422, pointers: ['/torques'], schema: true },
+  { name: '/forces with empty torques', path: '/forces', body: { time: [0, 0.1, 0.2], torques: {} }, status: 422, pointers: ['/torques'], schema: true },
+  { name: 'an unknown output', path: '/geometry', body: { time: [0, 0.1, 0.2], outputs: ['bogus'] }, status: 422, pointers: ['/outputs/0'], schema: true },
+  { name: 'a non-string output', path: '/muscle-state', body: { time: [0], outputs: ['mt_length', 3] }, status: 422, pointers: ['/outputs/1'], schema: true },
+  { name: 'outputs not an array', path: '/geometry', body: { time: [0], outputs: 'mt_length' }, status: 422, pointers: ['/outputs'], schema: true },
+  { name: 'options not an object', path: '/forces', body: { ...ONE_FRAME_TORQUE, options: [] }, status: 422, pointers: ['/options'], schema: true },
+  { name: 'an unknown option', path: '/forces', body: { ...ONE_FRAME_TORQUE, options: { tolerance: 1 } }, status: 422, pointers: ['/options/tolerance'], schema: true },
+  { name: 'a criterion exponent above 10', path: '/forces', body: { ...ONE_FRAME_TORQUE, options: { criterion: { exponent: 11 } } }, status: 422, pointers: ['/options/criterion/exponent'], schema: true },
+  { name: 'a criterion exponent below 1', path: '/forces', body: { ...ONE_FRAME_TORQUE, options: { criterion: { exponent: 0.5 } } }, status: 422, pointers: ['/options/criterion/exponent'], schema: true },
+  { name: 'an unknown criterion type', path: '/forces', body: { ...ONE_FRAME_TORQUE, options: { criterion: { type: 'energy' } } }, status: 422, pointers: ['/options/criterion/type'], schema: true },
+  { name: 'an exponent with the minmax criterion', path: '/forces', body: { ...ONE_FRAME_TORQUE, options: { criterion: { type: 'minmax', exponent: 2 } } }, status: 422, pointers: ['/options/criterion/exponent'], schema: true },
+  { name: 'an unknown solver', path: '/forces', body: { ...ONE_FRAME_TORQUE, options: { solver: 'cplex' } }, status: 422, pointers: ['/options/solver'], schema: true },
+  { name: 'bad reserves', path: '/forces', body: { ...ONE_FRAME_TORQUE, options: { reserves: { enabled: 3, optimal_torque_Nm: -1, foo: 1 } } }, status: 422, pointers: ['/options/reserves/enabled', '/options/reserves/foo', '/options/reserves/optimal_torque_Nm'], schema: true },
+  { name: 'reserves neither boolean nor object', path: '/forces', body: { ...ONE_FRAME_TORQUE, options: { reserves: 'yes' } }, status: 422, pointers: ['/options/reserves'], schema: true },
+  {
+    name: 'several problems at once (all listed)',
+    path: '/forces',
+    body: { time: [0, 0.1, 0.1], coordinates: { knee_angle: [0, 'x', 0], knee: [0, 0, 0] }, foo: 1 },
+    status: 422,
+    pointers: ['/foo', '/time/2', '/coordinates/knee', '/coordinates/knee_angle/1', '/torques'],
+    schema: true,
+  },
+];
+
+describe('invalid trials → 422 with the offending pointers', () => {
+  for (const c of INVALID) {
+    test(`POST ${c.path}: ${c.name} → ${c.status} at ${c.pointers.map((p) => JSON.stringify(p)).join(', ')}`, async () => {
+      const res = await post(c.path, c.body);
+      assert.equal(res.status, c.status, res.text.slice(0, 300));
+      assert.equal(res.contentType, 'application/problem+json');
+      assert.deepEqual(pointers(res), c.pointers);
+      if (c.schema) assertRequestInvalid(c.path, c.body);
+      else assertRequestValid(c.path, c.body);
+    });
+  }
+
+  test('POST /geometry: more than 50 problems → 422 listing the first 50, detail gives the total', async () => {
+    const time = Array.from({ length: 60 }, (_, i) => i / 100);
+    const res = await post('/geometry', { time, coordinates: { knee_angle: time.map(() => 'x') } });
+    assert.equal(res.status, 422);
+    assert.equal(res.body.errors.length, 50);
+    assert.deepEqual(pointers(res), time.slice(0, 50).map((_, i) => `/coordinates/knee_angle/${i}`));
+    assert.match(res.body.detail, /60 problems/);
+  });
+});
+
+// ------------------------------------------------------------------------------------------ transport errors
+
+describe('transport errors', () => {
+  test('POST /forces: malformed JSON → 400 at ""', async () => {
+    const res = await api.call('POST', '/forces', { body: '{"time": [0,' });
+    assert.equal(res.status, 400);
+    assert.equal(res.contentType, 'application/problem+json');
+    assert.equal(res.body.title, 'Malformed JSON');
+    assert.deepEqual(pointers(res), ['']);
+  });
+
+  test('POST /geometry: NaN is not JSON → 400 at ""', async () => {
+    const res = await api.call('POST', '/geometry', { body: '{"time":[0,0.1],"coordinates":{"knee_angle":[0,NaN]}}' });
+    assert.equal(res.status, 400);
+    assert.deepEqual(pointers(res), ['']);
+  });
+
+  test('POST /geometry: Content-Type text/plain → 415', async () => {
+    const res = await api.call('POST', '/geometry', { body: JSON.stringify(shortTrial()), contentType: 'text/plain' });
+    assert.equal(res.status, 415);
+    assert.equal(res.contentType, 'application/problem+json');
+    assert.deepEqual(pointers(res), []);
+  });
+
+  test('POST /muscle-state: no Content-Type → 415', async () => {
+    const res = await api.call('POST', '/muscle-state', { body: JSON.stringify(shortTrial()), contentType: null });
+    assert.equal(res.status, 415);
+  });
+
+  test('POST /forces: a body over the limit → 413', async () => {
+    // A valid trial padded with whitespace to 300 KB: only its size is wrong.
+    const body = TRIAL_TEXT + ' '.repeat(300 * 1024 - TRIAL_TEXT.length);
+    assert.ok(body.length > server.maxBodyBytes, `the padded body (${body.length} bytes) exceeds --max-body-bytes ${server.maxBodyBytes}`);
+    const res = await api.call('POST', '/forces', { body });
+    assert.equal(res.status, 413);
+    assert.equal(res.contentType, 'application/problem+json');
+  });
+
+  test('POST /forces: no Content-Length → 400', async () => {
+    const res = await api.raw('POST', '/forces', 'POST /forces HTTP/1.1\r\nHost: localhost\r\nContent-Type: application/json\r\nConnection: close\r\n\r\n');
+    assert.equal(res.status, 400);
+    assert.equal(res.contentType, 'application/problem+json');
+  });
+
+  test('GET /nope: an unknown path → 404', async () => {
+    const res = await api.get('/nope');
+    assert.equal(res.status, 404);
+    assert.equal(res.contentType, 'application/problem+json');
+  });
+
+  test('GET /forces: a method the path does not support → 404 (the server does not answer 405)', async () => {
+    const res = await api.get('/forces');
+    assert.equal(res.status, 404);
+  });
+
+  test('DELETE /healthz and POST /model → 404', async () => {
+    assert.equal((await api.call('DELETE', '/healthz')).status, 404);
+    assert.equal((await api.call('POST', '/model', { json: {} })).status, 404);
+  });
+});
+
+// ------------------------------------------------------------------------------------------ known deviations
+
+// Where the server contradicts DESIGN.md section 6 (and so this contract). These are `todo` tests: they
+// run and report, but do not fail the suite until the server is fixed (then drop the todo).
+/** Runs fn; a failure is rethrown with its message only (a todo test's stack trace says nothing new). */
+async function known(fn) {
+  try {
+    await fn();
+  } catch (e) {
+    const err = new Error(String(e.message).split('\n').slice(0, 8).join('\n'));
+    err.stack = `Error: ${err.message}`;
+    throw err;
+  }
+}
+
+describe('known deviations of the server from DESIGN.md section 6', () => {
+  test('POST /geometry: a number beyond double range (1e400) → 422 at its pointer', { todo: 'the server answers 500 (nlohmann out_of_range.406 escapes decodeRequest)' }, () => known(async () => {
+    const res = await api.call('POST', '/geometry', { body: '{"time":[0,0.1,0.2],"coordinates":{"knee_angle":[0,1e400,0]}}' });
+    assert.equal(res.status, 422, res.text);
+    assert.deepEqual(pointers(res), ['/coordinates/knee_angle/1']);
+  }));
+
+  test('POST /forces: a chunked body over the limit → 413', { todo: 'the server applies --max-body-bytes only to Content-Length bodies; chunked bodies of any size are computed' }, () => known(async () => {
+    const padding = ' '.repeat(300 * 1024);
+    const res = await api.chunked('/forces', [TRIAL_TEXT, padding]);
+    assert.equal(res.status, 413, `answered ${res.status}`);
+  }));
+
+  test('POST /geometry: derived speeds that overflow are not returned as null', { todo: 'time steps of 1e-310 s give infinite derived speeds, serialised as null in a 200' }, () => known(async () => {
+    const res = await post('/geometry', { time: [0, 1e-310, 2e-310], coordinates: { knee_angle: [-0.5, -0.4, -0.5] }, outputs: ['mt_shortening_velocity'] });
+    assert.ok(res.status === 422 || nonFinite(res.body).length === 0, `null at ${nonFinite(res.body ?? {}).slice(0, 5)}`);
+  }));
+
+  test('POST /forces: extreme finite speeds do not give null forces', { todo: 'a speed of 1e308 rad/s gives NaN dynamic forces, serialised as null in a 200' }, () => known(async () => {
+    const res = await post('/forces', { time: [0], coordinates: { knee_angle: [-0.5] }, speeds: { knee_angle: [1e308] }, torques: { knee_angle: [1] }, outputs: ['dynamic_force'] });
+    assert.ok(res.status === 422 || nonFinite(res.body).length === 0, `null at ${nonFinite(res.body ?? {}).slice(0, 5)}`);
+  }));
+});

@@ -1,0 +1,118 @@
+// Starts lemmm-server on a free loopback port, waits for GET /healthz, and stops it again. A detached
+// watchdog process kills the server if the process that started it dies without stopping it (e.g. a
+// SIGKILL from ctest's timeout), so no server outlives a test run.
+import { spawn } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import net from 'node:net';
+import { fileURLToPath } from 'node:url';
+import path from 'node:path';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+
+export const DEFAULT_MAX_BODY_BYTES = 262144; // larger than the bundled trial (~11 KB), smaller than 300 KB
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const srv = net.createServer();
+    srv.unref();
+    srv.on('error', reject);
+    srv.listen(0, '127.0.0.1', () => {
+      const { port } = srv.address();
+      srv.close(() => resolve(port));
+    });
+  });
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+async function waitHealthy(baseUrl, child, deadlineMs) {
+  const end = Date.now() + deadlineMs;
+  let lastError;
+  while (Date.now() < end) {
+    if (child.exitCode !== null || child.signalCode !== null) throw new Error(`lemmm-server exited (${child.exitCode ?? child.signalCode}) before answering /healthz`);
+    try {
+      const res = await fetch(`${baseUrl}/healthz`, { signal: AbortSignal.timeout(1000) });
+      await res.arrayBuffer();
+      if (res.status === 200) return;
+      lastError = new Error(`GET /healthz answered ${res.status}`);
+    } catch (e) {
+      lastError = e;
+    }
+    await sleep(50);
+  }
+  throw new Error(`lemmm-server did not answer GET /healthz within ${deadlineMs} ms: ${lastError?.message ?? ''}`);
+}
+
+/**
+ * @param {{server: string, threads?: number, maxBodyBytes?: number, startTimeoutMs?: number}} opts
+ * @returns {Promise<{baseUrl: string, port: number, pid: number, maxBodyBytes: number, log: () => string, stop: () => Promise<void>}>}
+ */
+export async function startServer({ server, threads = 2, maxBodyBytes = DEFAULT_MAX_BODY_BYTES, startTimeoutMs = 15000 }) {
+  if (!server) throw new Error('no server binary: pass --server PATH or set LEMMM_SERVER');
+  if (!existsSync(server)) throw new Error(`server binary not found: ${server}`);
+  let lastError;
+  for (let attempt = 0; attempt < 3; ++attempt) {
+    const port = await freePort();
+    const args = ['--port', String(port), '--threads', String(threads), '--max-body-bytes', String(maxBodyBytes), '--host', '127.0.0.1'];
+    const child = spawn(server, args, { stdio: ['ignore', 'ignore', 'pipe'] });
+    const lines = [];
+    let partial = '';
+    child.stderr.setEncoding('utf8');
+    child.stderr.on('data', (chunk) => {
+      partial += chunk;
+      const parts = partial.split('\n');
+      partial = parts.pop();
+      for (const l of parts) {
+        lines.push(l);
+        if (lines.length > 400) lines.splice(1, lines.length - 400); // keep the start-up line and the latest
+      }
+    });
+    const spawned = new Promise((resolve, reject) => {
+      child.once('spawn', resolve);
+      child.once('error', reject);
+    });
+    await spawned;
+    const watchdog = spawn(process.execPath, [path.join(here, 'watchdog.mjs'), String(process.pid), String(child.pid)], {
+      detached: true,
+      stdio: 'ignore',
+    });
+    watchdog.unref();
+    const exited = new Promise((resolve) => child.once('exit', resolve));
+    let stopped = false;
+    const stop = async () => {
+      if (stopped) return;
+      stopped = true;
+      if (child.exitCode === null && child.signalCode === null) {
+        child.kill('SIGTERM');
+        const t = setTimeout(() => child.kill('SIGKILL'), 3000);
+        await exited;
+        clearTimeout(t);
+      }
+      try { process.kill(watchdog.pid, 'SIGTERM'); } catch { /* already gone */ }
+    };
+    const onExit = () => { try { child.kill('SIGKILL'); } catch { /* gone */ } };
+    process.once('exit', onExit);
+    const baseUrl = `http://127.0.0.1:${port}`;
+    try {
+      await waitHealthy(baseUrl, child, startTimeoutMs);
+    } catch (e) {
+      await stop();
+      process.removeListener('exit', onExit);
+      lastError = new Error(`${e.message}\n${[...lines, partial].join('\n')}`);
+      if (lines.some((l) => l.includes('cannot listen'))) continue; // port taken meanwhile: retry
+      throw lastError;
+    }
+    return {
+      baseUrl,
+      port,
+      pid: child.pid,
+      maxBodyBytes,
+      log: () => [...lines, partial].join('\n'),
+      stop: async () => {
+        await stop();
+        process.removeListener('exit', onExit);
+      },
+    };
+  }
+  throw lastError;
+}

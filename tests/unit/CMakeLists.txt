@@ -1,0 +1,25 @@
+# One test file per source file (MuJoCo's convention), all in one binary per concern.
+function(lemmm_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main lemmm_warnings)
+  target_compile_definitions(${name} PRIVATE LEMMM_DATA_DIR="${LEMMM_DATA_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABEL}")
+endfunction()
+
+lemmm_test(core_tests LABEL unit
+  SOURCES spline_test.cpp model_test.cpp kinematics_test.cpp geometry_test.cpp muscle_state_test.cpp
+          trial_test.cpp optimization_test.cpp pipeline_test.cpp
+  LIBS lemmm_core)
+if(LEMMM_BUILD_SERVER)
+  lemmm_test(service_tests LABEL unit SOURCES json_codec_test.cpp worker_pool_test.cpp LIBS lemmm_service)
+  lemmm_test(concurrency_tests LABEL concurrency SOURCES concurrency_test.cpp LIBS lemmm_service)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/validation_test.cpp)
+    lemmm_test(validation_tests LABEL unit SOURCES validation_test.cpp LIBS lemmm_service)
+  endif()
+endif()
+# Allocation counting replaces global operator new: its own binary, and not under sanitizers (they own
+# the allocator).
+if(NOT LEMMM_SANITIZE)
+  lemmm_test(allocation_tests LABEL unit SOURCES allocation_test.cpp LIBS lemmm_core)
+endif()

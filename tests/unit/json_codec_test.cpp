@@ -1,0 +1,203 @@
+// The shared trial validator (DESIGN section 6): every rejection with its status and pointer, and the
+// decoding of valid bodies.
+#include "json_codec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+namespace lemmm::server {
+namespace {
+
+using nlohmann::json;
+
+json smallTrial() {
+  return json::parse(R"({"time": [0.0, 0.01, 0.02],
+    "coordinates": {"hip_flexion": [0.1, 0.2, 0.3], "knee_angle": [-0.5, -0.6, -0.7]},
+    "torques": {"hip_flexion": [1.0, 2.0, 3.0], "knee_angle": [0.0, 0.0, 0.0]}})");
+}
+
+Problem rejection(const std::string& body, Endpoint e = Endpoint::Geometry) {
+  try {
+    decodeRequest(test::bundledModel(), e, body);
+  } catch (const RequestError& err) {
+    return err.problem();
+  }
+  return Problem{200, "accepted", "", {}};
+}
+
+bool hasPointer(const Problem& p, const std::string& ptr) {
+  for (const auto& e : p.errors)
+    if (e.pointer == ptr) return true;
+  return false;
+}
+
+#define EXPECT_REJECTED(body_, status_, pointer_)                                                   \
+  do {                                                                                                \
+    const Problem p_ = rejection(body_);                                                              \
+    EXPECT_EQ(p_.status, status_);                                                                    \
+    EXPECT_TRUE(hasPointer(p_, pointer_)) << "pointer " << (pointer_) << " missing; got "             \
+                                          << (p_.errors.empty() ? std::string("none") : p_.errors[0].pointer); \
+  } while (0)
+
+TEST(Validator, MalformedJsonIs400AndPointsWhereItBreaks) {
+  EXPECT_REJECTED("{\"time\": [0.0, ", 400, "/time/1");
+  EXPECT_REJECTED("{\"time\": [0.0], \"coordinates\": {\"knee_angle\": [0.1,, 0.2]}}", 400, "/coordinates/knee_angle/1");
+  EXPECT_REJECTED("not json", 400, "");
+}
+TEST(Validator, NonObjectBody) { EXPECT_REJECTED("[1, 2, 3]", 422, ""); }
+
+TEST(Validator, MissingTime) {
+  json j = smallTrial();
+  j.erase("time");
+  EXPECT_REJECTED(j.dump(), 422, "/time");
+}
+
+TEST(Validator, NonIncreasingTime) {
+  json j = smallTrial();
+  j["time"][2] = 0.01;
+  EXPECT_REJECTED(j.dump(), 422, "/time/2");
+}
+
+TEST(Validator, NonFiniteTime) { EXPECT_REJECTED(R"({"time": [0.0, 1e999]})", 422, "/time/1"); }
+
+TEST(Validator, SeriesLengthDiffersFromTime) {
+  json j = smallTrial();
+  j["coordinates"]["hip_flexion"].push_back(0.4);
+  EXPECT_REJECTED(j.dump(), 422, "/coordinates/hip_flexion");
+}
+
+TEST(Validator, NonNumericAndNonFiniteValues) {
+  json j = smallTrial();
+  j["coordinates"]["knee_angle"][1] = "fast";
+  EXPECT_REJECTED(j.dump(), 422, "/coordinates/knee_angle/1");
+  json k = smallTrial();
+  k["coordinates"]["knee_angle"][2] = nullptr;
+  EXPECT_REJECTED(k.dump(), 422, "/coordinates/knee_angle/2");
+  EXPECT_REJECTED(R"({"time": [0, 1], "speeds": {"hip_flexion": [0, -1e400]}, "coordinates": {"hip_flexion": [0, 0]}})", 422,
+                  "/speeds/hip_flexion/1");
+}
+
+TEST(Validator, UnknownCoordinateAndTorqueKeys) {
+  json j = smallTrial();
+  j["coordinates"]["knee"] = {0, 0, 0};
+  EXPECT_REJECTED(j.dump(), 422, "/coordinates/knee");
+  json t = smallTrial();
+  t["torques"]["mtp_angle"] = {0, 0, 0};
+  EXPECT_REJECTED(t.dump(), 422, "/torques/mtp_angle");
+}
+
+TEST(Validator, UnknownTopLevelKey) {
+  json j = smallTrial();
+  j["subject"] = "S01";
+  EXPECT_REJECTED(j.dump(), 422, "/subject");
+}
+
+TEST(Validator, UnknownUnitsAndFootAngles) {
+  json j = smallTrial();
+  j["units"] = {{"angle", "grad"}};
+  EXPECT_REJECTED(j.dump(), 422, "/units/angle");
+  json f = smallTrial();
+  f["foot_angles"] = "camera";
+  EXPECT_REJECTED(f.dump(), 422, "/foot_angles");
+  json u = smallTrial();
+  u["units"] = {{"torque", "Nm"}};
+  EXPECT_REJECTED(u.dump(), 422, "/units/torque");
+}
+
+TEST(Validator, CoordinateOutsideItsRange) {
+  json j = smallTrial();
+  j["coordinates"]["knee_angle"][1] = 0.5;  // 29 deg of hyperextension; the range ends at 0.1745 rad
+  const Problem p = rejection(j.dump());
+  EXPECT_EQ(p.status, 422);
+  ASSERT_TRUE(hasPointer(p, "/coordinates/knee_angle/1"));
+  EXPECT_NE(p.errors[0].message.find("knee_angle"), std::string::npos);
+  json d = smallTrial();
+  d["units"] = {{"angle", "deg"}};
+  d["coordinates"]["knee_angle"] = {-30, -60, -130};
+  EXPECT_REJECTED(d.dump(), 422, "/coordinates/knee_angle/2");
+  json f = smallTrial();
+  f["foot_angles"] = "film";
+  f["coordinates"]["ankle_angle"] = {0.1, 1.6, 0.1};  // beyond 90 deg: tan undefined
+  EXPECT_REJECTED(f.dump(), 422, "/coordinates/ankle_angle/1");
+}
+
+TEST(Validator, EmptyTrial) { EXPECT_REJECTED(R"({"time": []})", 422, "/time"); }
+
+TEST(Validator, ForcesNeedTorques) {
+  json j = smallTrial();
+  j.erase("torques");
+  const Problem p = rejection(j.dump(), Endpoint::Forces);
+  EXPECT_EQ(p.status, 422);
+  EXPECT_TRUE(hasPointer(p, "/torques"));
+  json e = smallTrial();
+  e["torques"] = json::object();
+  EXPECT_TRUE(hasPointer(rejection(e.dump(), Endpoint::Forces), "/torques"));
+  EXPECT_EQ(rejection(j.dump(), Endpoint::Geometry).status, 200);  // geometry needs none
+}
+
+TEST(Validator, OutputsAndOptions) {
+  json j = smallTrial();
+  j["outputs"] = {"mt_length", "force"};
+  EXPECT_REJECTED(j.dump(), 422, "/outputs/1");  // /geometry does not compute forces
+  json o = smallTrial();
+  o["options"] = {{"criterion", {{"type", "activation"}, {"exponent", 11}}}};
+  EXPECT_TRUE(hasPointer(rejection(o.dump(), Endpoint::Forces), "/options/criterion/exponent"));
+  json s = smallTrial();
+  s["options"] = {{"solver", "snopt"}};
+  EXPECT_TRUE(hasPointer(rejection(s.dump(), Endpoint::Forces), "/options/solver"));
+  json x = smallTrial();
+  x["options"] = {{"tolerance", 1e-3}};
+  EXPECT_TRUE(hasPointer(rejection(x.dump(), Endpoint::Forces), "/options/tolerance"));
+}
+
+TEST(Validator, SpeedsThatCannotBeUsed) {
+  json j = smallTrial();
+  j["speeds"] = {{"ankle_angle", {0, 0, 0}}};  // no ankle coordinate given
+  EXPECT_REJECTED(j.dump(), 422, "/speeds/ankle_angle");
+  EXPECT_REJECTED(R"({"time": [0.0], "coordinates": {"knee_angle": [-0.3]}})", 422, "/speeds/knee_angle");
+}
+
+TEST(Validator, ReportsEveryProblemAtOnce) {
+  json j = smallTrial();
+  j["coordinates"]["knee_angle"][0] = "x";
+  j["coordinates"]["hip_flexion"][1] = "y";
+  j["bogus"] = 1;
+  EXPECT_EQ(rejection(j.dump()).errors.size(), 3u);
+}
+
+TEST(Decoder, BundledTrialDecodes) {
+  const Model& m = test::bundledModel();
+  std::ifstream in(test::bundledTrialPath());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const Request r = decodeRequest(m, Endpoint::Forces, ss.str());
+  EXPECT_EQ(r.trial.frameCount(), 69u);
+  EXPECT_EQ(r.trial.foot_angles, FootAngles::Film);
+  EXPECT_EQ(r.outputs.size(), 3u);  // dynamic_force, force, activation
+  for (std::size_t q = 0; q < kNumTorqueCoords; ++q) EXPECT_EQ(r.trial.torques_Nm[q].size(), 69u);
+}
+
+TEST(Decoder, DegreesAreConvertedOnce) {
+  json j = smallTrial();
+  j["units"] = {{"angle", "deg"}};
+  j["coordinates"]["knee_angle"] = {-30, -60, -90};
+  j["speeds"] = {{"knee_angle", {180, 0, -180}}, {"hip_flexion", {0, 0, 0}}};
+  const Request r = decodeRequest(test::bundledModel(), Endpoint::Geometry, j.dump());
+  EXPECT_NEAR(r.trial.coordinates_rad[kKneeAngle][1], -M_PI / 3, 1e-15);
+  EXPECT_NEAR(r.trial.speeds_rad_s[kKneeAngle][0], M_PI, 1e-15);
+  EXPECT_DOUBLE_EQ(r.trial.torques_Nm[kHipFlexion][2], 3.0);  // torques are never scaled
+}
+
+TEST(Encoder, ProblemDocumentsCarryPointers) {
+  const Problem p = rejection("[]");
+  const json j = json::parse(encodeProblem(p));
+  EXPECT_EQ(j["status"], 422);
+  EXPECT_EQ(j["errors"][0]["pointer"], "");
+  EXPECT_TRUE(j.contains("title"));
+}
+
+}  // namespace
+}  // namespace lemmm::server

@@ -1,0 +1,271 @@
+// Muscle-state stage (Section 4.2; DESIGN section 4): curves, the fiber-tendon equilibrium on every frame
+// of the bundled trial, fiber velocity by implicit differentiation, and constructed slack, over-stretched
+// and optimal cases.
+#include "lemmm/muscle_state.hpp"
+
+#include <cmath>
+
+#include "lemmm/geometry.hpp"
+#include "lemmm/trial.hpp"
+#include "test_support.hpp"
+
+namespace lemmm {
+namespace {
+
+TEST(Curves, SplinesReproduceTheirControlPoints) {
+  const Model& m = test::bundledModel();
+  for (const NaturalCubicSpline* s : {&m.curves.active_force_length, &m.curves.passive_force_length,
+                                      &m.curves.force_velocity, &m.curves.tendon_force_strain})
+    for (std::size_t i = 0; i < s->knots().size(); ++i) EXPECT_NEAR(s->value(s->knots()[i]), s->values()[i], 1e-12);
+}
+
+TEST(Curves, ForceVelocityIsOneAtRestAndZeroAtMaximumVelocity) {
+  const Model& m = test::bundledModel();
+  EXPECT_DOUBLE_EQ(evalForceVelocity(m, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(evalForceVelocity(m, 1.0), 0.0);
+  // Clamped to the curve's own range: the raw spline overshoots 1.8 beyond the last lengthening knot and
+  // dips below zero between the flat knots past V^max.
+  EXPECT_GT(m.curves.force_velocity.value(-7.69), 1.8);
+  EXPECT_DOUBLE_EQ(evalForceVelocity(m, -7.69), 1.8);
+  EXPECT_LT(m.curves.force_velocity.value(1.5), 0.0);
+  EXPECT_DOUBLE_EQ(evalForceVelocity(m, 1.5), 0.0);
+  for (double v = -10.0; v <= 10.0; v += 0.001) {
+    const double f = evalForceVelocity(m, v);
+    EXPECT_GE(f, 0.0);
+    EXPECT_LE(f, 1.8);
+  }
+}
+
+TEST(Curves, ActiveCurveAtOptimalLengthIsJustBelowOne) {
+  const Model& m = test::bundledModel();
+  const double f1 = evalActiveForceLength(m, 1.0).value;
+  EXPECT_LT(f1, 1.0);
+  EXPECT_NEAR(f1, 0.99984527, 1e-8);
+  EXPECT_EQ(evalPassiveForceLength(m, 1.0).value, 0.0);
+}
+
+// L~MT as a function of the fiber length along the equilibrium; strictly increasing means the equilibrium
+// has exactly one root for every L^MT (docs/deviations.md).
+TEST(Equilibrium, HasAUniqueRootForEveryMuscle) {
+  const Model& m = test::bundledModel();
+  for (const Muscle& mu : m.muscles) {
+    const auto& p = mu.params;
+    const double w = std::sin(p.pennation_angle_rad), ls = p.tendon_slack_length_m / p.optimal_fiber_length_m;
+    const double k = m.mt.tendon_stiffness_numerator / ls;
+    double prev = -1.0;
+    for (int j = 0; j <= 40000; ++j) {
+      const double l = w + 1e-9 + (2.5 - w) * j / 40000.0;
+      const double h = std::sqrt(l * l - w * w);
+      const double f = evalActiveForceLength(m, l).value + evalPassiveForceLength(m, l).value;
+      const double lmt = h + ls + f * (h / l) / k;
+      ASSERT_GT(lmt, prev) << mu.id << " at L~M = " << l;
+      prev = lmt;
+    }
+  }
+}
+
+struct TrialStates {
+  std::vector<GeometryData> geometry;
+  std::vector<std::vector<MuscleState>> states;
+};
+
+TrialStates computeBundledTrial(const Model& m) {
+  const PreparedTrial p = prepareTrial(m, test::bundledTrial());
+  TrialStates out;
+  for (const FrameCoordinates& f : p.frames) {
+    out.geometry.emplace_back(m);
+    computeGeometry(m, f, out.geometry.back());
+    std::vector<MuscleState> s(m.muscles.size());
+    for (std::size_t i = 0; i < m.muscles.size(); ++i)
+      computeMuscleState(m, m.muscles[i].params, out.geometry.back().muscles[i].mt_length_m,
+                         out.geometry.back().muscles[i].mt_shortening_velocity_m_s, s[i]);
+    out.states.push_back(std::move(s));
+  }
+  return out;
+}
+
+TEST(Equilibrium, HoldsOnEveryFrameAndMuscleOfTheBundledTrial) {
+  const Model& m = test::bundledModel();
+  const TrialStates t = computeBundledTrial(m);
+  ASSERT_EQ(t.states.size(), 69u);
+  int taut = 0, slack = 0;
+  for (std::size_t fr = 0; fr < t.states.size(); ++fr)
+    for (std::size_t i = 0; i < m.muscles.size(); ++i) {
+      const MuscleState& s = t.states[fr][i];
+      const double lmt = t.geometry[fr].muscles[i].mt_length_m;
+      const auto& p = m.muscles[i].params;
+      SCOPED_TRACE(m.muscles[i].id + " frame " + std::to_string(fr));
+      for (double v : {s.fiber_length_m, s.tendon_length_m, s.tendon_strain, s.pennation_angle_rad,
+                       s.fiber_shortening_velocity_m_s, s.static_force_N, s.tendon_force_N, s.dynamic_force_N})
+        ASSERT_TRUE(std::isfinite(v));
+      EXPECT_TRUE(s.converged);
+      EXPECT_LE(std::abs(s.equilibrium_residual), kEquilibriumTolerance);
+      // Eq. 4.25: L^MT = L^T + L^M cos(alpha), to rounding.
+      EXPECT_NEAR(lmt, s.tendon_length_m + s.fiber_length_m * std::cos(s.pennation_angle_rad), 1e-12);
+      // Eq. 4.27: constant thickness.
+      EXPECT_NEAR(s.fiber_length_m * std::sin(s.pennation_angle_rad),
+                  p.optimal_fiber_length_m * std::sin(p.pennation_angle_rad), 1e-12);
+      EXPECT_GE(s.dynamic_force_N, 0.0);
+      EXPECT_LE(s.dynamic_force_N, 1.8 * s.static_force_N + 1e-12);
+      if (s.state == FiberState::Slack) {
+        ++slack;
+        EXPECT_EQ(s.static_force_N, 0.0);
+        EXPECT_EQ(s.tendon_force_N, 0.0);
+      } else {
+        ++taut;
+        // Eq. 4.26, and the linear tendon of Eq. 4.34 giving the same force.
+        EXPECT_NEAR(s.tendon_force_N, s.static_force_N * std::cos(s.pennation_angle_rad), 1e-9);
+        const double kT = m.mt.tendon_stiffness_numerator * p.max_isometric_force_N / p.tendon_slack_length_m;
+        EXPECT_NEAR(s.tendon_force_N, kT * (s.tendon_length_m - p.tendon_slack_length_m),
+                    kEquilibriumTolerance * p.max_isometric_force_N * 1.0001);
+      }
+    }
+  EXPECT_GT(taut, 0);
+  std::printf("bundled trial: %d taut/overstretched, %d slack muscle-frames\n", taut, slack);
+}
+
+TEST(FiberVelocity, MatchesTheRateOfFiberLengthAlongTheResampledTrial) {
+  const Model& m = test::bundledModel();
+  const test::ResampledTrial traj(m);
+  GeometryData g(m), gp(m), gm(m);
+  const double dt = 1e-5;
+  int compared = 0;
+  double worstRel = 0.0;
+  for (double t = traj.begin() + dt; t < traj.end() - dt; t += 0.0029) {
+    const FrameCoordinates f = traj.at(t), fp = traj.at(t + dt), fm = traj.at(t - dt);
+    if (test::wrapSwitchBetween(m, fm.q_rad[kKneeAngle], fp.q_rad[kKneeAngle])) continue;
+    computeGeometry(m, f, g);
+    computeGeometry(m, fp, gp);
+    computeGeometry(m, fm, gm);
+    for (std::size_t i = 0; i < m.muscles.size(); ++i) {
+      MuscleState s, sp, sm;
+      const auto& p = m.muscles[i].params;
+      computeMuscleState(m, p, g.muscles[i].mt_length_m, g.muscles[i].mt_shortening_velocity_m_s, s);
+      computeMuscleState(m, p, gp.muscles[i].mt_length_m, 0.0, sp);
+      computeMuscleState(m, p, gm.muscles[i].mt_length_m, 0.0, sm);
+      if (s.state == FiberState::Slack || sp.state != s.state || sm.state != s.state) continue;
+      // Skip the kinks of the clamped curves (where a spline leaves zero), across which the derivative jumps.
+      auto kink = [&](const MuscleState& a, const MuscleState& b) {
+        const double la = a.fiber_length_m / p.optimal_fiber_length_m, lb = b.fiber_length_m / p.optimal_fiber_length_m;
+        return (evalActiveForceLength(m, la).value > 0) != (evalActiveForceLength(m, lb).value > 0) ||
+               (evalPassiveForceLength(m, la).value > 0) != (evalPassiveForceLength(m, lb).value > 0);
+      };
+      if (kink(sp, sm)) continue;
+      const double fd = -(sp.fiber_length_m - sm.fiber_length_m) / (2 * dt);
+      const double err = std::abs(s.fiber_shortening_velocity_m_s - fd);
+      EXPECT_LE(err, 1e-4 * std::abs(fd) + 1e-8) << m.muscles[i].id << " t=" << t;
+      if (std::abs(fd) > 1e-3) worstRel = std::max(worstRel, err / std::abs(fd));
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 43 * 200);
+  std::printf("fiber velocity vs finite difference: %d comparisons, worst relative error %.2e\n", compared, worstRel);
+}
+
+TEST(MuscleStateCases, SlackMuscle) {
+  const Model& m = test::bundledModel();
+  const Muscle& mu = m.muscles[static_cast<std::size_t>(*m.muscleIndex("glut_med3"))];
+  const auto& p = mu.params;
+  const double lmt = slackMtLength(m, p) - 1e-3;
+  MuscleState s;
+  computeMuscleState(m, p, lmt, 0.2, s);
+  EXPECT_EQ(s.state, FiberState::Slack);
+  EXPECT_EQ(s.static_force_N, 0.0);
+  EXPECT_EQ(s.tendon_force_N, 0.0);
+  EXPECT_EQ(s.dynamic_force_N, 0.0);
+  EXPECT_DOUBLE_EQ(s.tendon_length_m, p.tendon_slack_length_m);
+  EXPECT_NEAR(lmt, s.tendon_length_m + s.fiber_length_m * std::cos(s.pennation_angle_rad), 1e-15);
+  // Slack rule for the fiber velocity: the tendon keeps its slack length, so V^M = V^MT cos(alpha).
+  EXPECT_NEAR(s.fiber_shortening_velocity_m_s, 0.2 * std::cos(s.pennation_angle_rad), 1e-15);
+  // Shorter than the tendon itself: the fiber lies at 90 degrees and carries no velocity.
+  MuscleState b;
+  computeMuscleState(m, p, p.tendon_slack_length_m - 0.01, 0.2, b);
+  EXPECT_EQ(b.state, FiberState::Slack);
+  EXPECT_NEAR(b.pennation_angle_rad, M_PI / 2, 1e-15);
+  EXPECT_NEAR(b.tendon_length_m, p.tendon_slack_length_m - 0.01, 1e-15);
+  EXPECT_EQ(b.fiber_shortening_velocity_m_s, 0.0);
+}
+
+TEST(MuscleStateCases, SlackTransitionIsContinuousUnlikeTheThesisRule) {
+  // Routine Iterate declares a muscle slack up to L_s^T + 0.4 L_o^M cos(alpha_0); with the constant-thickness
+  // pennation of Eq. 4.28 the fiber there is longer than 0.4 L_o^M and pulls. Gluteus medius 3 (19 deg):
+  const Model& m = test::bundledModel();
+  const auto& p = m.muscles[static_cast<std::size_t>(*m.muscleIndex("glut_med3"))].params;
+  const double thesis = p.tendon_slack_length_m + 0.4 * p.optimal_fiber_length_m * std::cos(p.pennation_angle_rad);
+  MuscleState atThesis;
+  computeMuscleState(m, p, thesis, 0.0, atThesis);
+  EXPECT_EQ(atThesis.state, FiberState::Taut);
+  EXPECT_GT(atThesis.tendon_force_N, 0.1 * p.max_isometric_force_N);  // the thesis would report 0 N here
+  // Ours: the force rises continuously from zero at the slack length.
+  const double ours = slackMtLength(m, p);
+  MuscleState below, above;
+  computeMuscleState(m, p, ours - 1e-7, 0.0, below);
+  computeMuscleState(m, p, ours + 1e-7, 0.0, above);
+  EXPECT_EQ(below.state, FiberState::Slack);
+  EXPECT_EQ(above.state, FiberState::Taut);
+  EXPECT_LT(std::abs(above.tendon_force_N - below.tendon_force_N), 1e-3);
+}
+
+TEST(MuscleStateCases, OverstretchedMuscleKeepsItsPassiveForce) {
+  const Model& m = test::bundledModel();
+  const auto& p = m.muscles[static_cast<std::size_t>(*m.muscleIndex("vas_lat"))].params;
+  const double lmt = p.tendon_slack_length_m + 1.9 * p.optimal_fiber_length_m * std::cos(p.pennation_angle_rad);
+  MuscleState s;
+  computeMuscleState(m, p, lmt, 0.0, s);
+  EXPECT_EQ(s.state, FiberState::Overstretched);
+  EXPECT_TRUE(s.converged);
+  EXPECT_LE(std::abs(s.equilibrium_residual), kEquilibriumTolerance);
+  // Beyond L~M = 1.62 the passive curve is flat at 2 F_o^M and the active curve is zero; the tendon stretch
+  // takes part of the length, so the fiber sits below 1.9.
+  const double l = s.fiber_length_m / p.optimal_fiber_length_m;
+  EXPECT_GT(l, 1.62);
+  EXPECT_LT(l, 1.9);
+  EXPECT_EQ(evalActiveForceLength(m, l).value, 0.0);
+  EXPECT_NEAR(s.static_force_N, p.max_isometric_force_N * evalPassiveForceLength(m, l).value, 1e-9);
+  EXPECT_GT(s.static_force_N, 1.9 * p.max_isometric_force_N);  // the thesis' Iterate returns 0 N here
+}
+
+TEST(MuscleStateCases, OptimalFiberLength) {
+  const Model& m = test::bundledModel();
+  for (const char* id : {"soleus", "rect_fem", "add_brev"}) {
+    const auto& p = m.muscles[static_cast<std::size_t>(*m.muscleIndex(id))].params;
+    MuscleState s;
+    computeMuscleState(m, p, optimalMtLength(m, p), 0.0, s);
+    EXPECT_EQ(s.state, FiberState::Taut) << id;
+    EXPECT_NEAR(s.fiber_length_m, p.optimal_fiber_length_m, 1e-9 * p.optimal_fiber_length_m) << id;
+    EXPECT_NEAR(s.static_force_N, p.max_isometric_force_N * evalActiveForceLength(m, 1.0).value, 1e-6) << id;
+    EXPECT_LT(s.static_force_N, p.max_isometric_force_N) << id;  // not F_o^M: the spline is 0.99985 at 1
+    EXPECT_NEAR(s.pennation_angle_rad, p.pennation_angle_rad, 1e-9) << id;
+    EXPECT_NEAR(s.dynamic_force_N, s.static_force_N, 1e-12) << id;  // zero velocity
+  }
+}
+
+TEST(MuscleStateCases, LimbFollowsTheOptimalLength) {
+  // The thesis' limb test (Iterate): ascending limb below the optimal-length L^MT, descending above.
+  const Model& m = test::bundledModel();
+  for (const Muscle& mu : m.muscles) {
+    const double lopt = optimalMtLength(m, mu.params);
+    MuscleState a, d;
+    computeMuscleState(m, mu.params, lopt - 0.002, 0.0, a);
+    computeMuscleState(m, mu.params, lopt + 0.002, 0.0, d);
+    EXPECT_LT(a.fiber_length_m, mu.params.optimal_fiber_length_m) << mu.id;
+    EXPECT_GT(d.fiber_length_m, mu.params.optimal_fiber_length_m) << mu.id;
+  }
+}
+
+TEST(MuscleStateCases, FastShorteningMuscleHasNoDynamicForceAndAWarning) {
+  const Model& m = test::bundledModel();
+  const auto& p = m.muscles[static_cast<std::size_t>(*m.muscleIndex("soleus"))].params;
+  MuscleState s;
+  computeMuscleState(m, p, optimalMtLength(m, p), 5.0, s);  // V^MT 5 m/s >> V^max = 0.3 m/s
+  EXPECT_TRUE(s.velocity_warning);
+  EXPECT_EQ(s.dynamic_force_N, 0.0);
+  EXPECT_GT(s.static_force_N, 0.0);
+  // Tendon strain warning at >= 10 %.
+  MuscleState t;
+  computeMuscleState(m, p, p.tendon_slack_length_m * 1.12 + p.optimal_fiber_length_m, 0.0, t);
+  EXPECT_EQ(t.strain_warning, t.tendon_strain >= 0.10);
+}
+
+}  // namespace
+}  // namespace lemmm
