@@ -90,22 +90,27 @@ namespace {
 using VecR = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
 using MatRR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows>;
 
+// Fixed 6-row arithmetic: rows beyond P.m are zero in A and b and stay zero in lambda and r, so every
+// vector is a fixed-size, vectorised Eigen type and nothing depends on the run-time row count.
+using Vec6 = Eigen::Matrix<double, kMaxRows, 1>;
+using Mat6 = Eigen::Matrix<double, kMaxRows, kMaxRows>;
+
 struct DualEval {
   double psi;  // dual function value
-  VecR r;      // b - A x(lambda)
+  Vec6 r;      // b - A x(lambda)
 };
 
-DualEval evalDual(const SepProblem& P, const VecR& lambda, std::array<double, kMaxVars>& x,
+DualEval evalDual(const SepProblem& P, const Vec6& lambda, std::array<double, kMaxVars>& x,
                   std::array<double, kMaxVars>& D) noexcept {
   DualEval e;
-  e.r = P.b.head(P.m);
-  e.psi = lambda.dot(P.b.head(P.m));
+  e.r = P.b;
+  e.psi = lambda.dot(P.b);
   for (int i = 0; i < P.n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
-    const double s = P.A.col(i).head(P.m).dot(lambda);
+    const double s = P.A.col(i).dot(lambda);
     P.minimizer(i, s, x[ui], D[ui]);
     e.psi += P.cost(i, x[ui]) - s * x[ui];
-    e.r -= P.A.col(i).head(P.m) * x[ui];
+    e.r.noalias() -= P.A.col(i) * x[ui];
   }
   return e;
 }
@@ -115,8 +120,8 @@ DualEval evalDual(const SepProblem& P, const VecR& lambda, std::array<double, kM
 DualResult solveDual(const SepProblem& P, double tol, int max_iterations, const VecRMax* lambda0) noexcept {
   DualResult res;
   const int m = P.m;
-  VecR lambda = VecR::Zero(m);
-  if (lambda0) lambda = lambda0->head(m);
+  Vec6 lambda = Vec6::Zero();
+  if (lambda0) lambda.head(m) = lambda0->head(m);
   std::array<double, kMaxVars> D{};
   if (m == 0) {
     for (int i = 0; i < P.n; ++i) {
@@ -137,30 +142,29 @@ DualResult solveDual(const SepProblem& P, double tol, int max_iterations, const 
       break;
     }
     // Newton system: (A diag(dx/ds) A^T) dlambda = r, the negative Hessian of the concave dual.
-    MatRR H = MatRR::Zero(m, m);
+    Mat6 H = Mat6::Zero();
     for (int i = 0; i < P.n; ++i) {
       const double d = D[static_cast<std::size_t>(i)];
-      if (d != 0.0) H.noalias() += d * P.A.col(i).head(m) * P.A.col(i).head(m).transpose();
+      if (d != 0.0) H.noalias() += (d * P.A.col(i)) * P.A.col(i).transpose();
     }
-    // Jacobi scaling: the multipliers of different joints differ by orders of magnitude for large p.
-    // A row without any free variable gets a small positive diagonal, keeping H positive definite.
-    double dmax = 0.0;
-    for (int r = 0; r < m; ++r) dmax = std::max(dmax, H(r, r));
-    VecR scale(m);
-    for (int r = 0; r < m; ++r) {
+    // Jacobi scaling: the multipliers of different joints differ by orders of magnitude for large p. A row
+    // without any free variable (or beyond m) gets a positive diagonal, keeping H positive definite.
+    const double dmax = H.diagonal().maxCoeff();
+    Vec6 scale;
+    for (int r = 0; r < kMaxRows; ++r) {
       if (!(H(r, r) > 1e-300 * std::max(dmax, 1.0))) H(r, r) = dmax > 0.0 ? 1e-12 * dmax : 1.0;
       scale(r) = 1.0 / std::sqrt(H(r, r));
     }
-    MatRR Hs = scale.asDiagonal() * H * scale.asDiagonal();
-    for (int r = 0; r < m; ++r) Hs(r, r) += 1e-14;
-    const VecR step = scale.asDiagonal() * Eigen::LDLT<MatRR>(Hs).solve(scale.asDiagonal() * e.r);
+    Mat6 Hs = scale.asDiagonal() * H * scale.asDiagonal();
+    Hs.diagonal().array() += 1e-14;
+    const Vec6 step = scale.asDiagonal() * Eigen::LDLT<Mat6>(Hs).solve(scale.asDiagonal() * e.r);
     const double slope = e.r.dot(step);
     double t = 1.0;
     std::array<double, kMaxVars> xt{}, Dt{};
     DualEval et;
     bool accepted = false;
     for (int ls = 0; ls < 60; ++ls) {
-      const VecR trial = lambda + t * step;
+      const Vec6 trial = lambda + t * step;
       et = evalDual(P, trial, xt, Dt);
       // Armijo on the dual function; near the solution its increase drops below rounding, where the
       // residual's decrease decides instead.
@@ -184,17 +188,23 @@ DualResult solveDual(const SepProblem& P, double tol, int max_iterations, const 
     // steep at s = 0, so the last digits of the torques do not follow the Newton model): stop once five
     // steps in a row have not improved the residual by 10 %.
     const double rn = e.r.cwiseAbs().maxCoeff();
-    if (rn < 0.9 * best) { best = rn; sinceBest = 0; }
-    else if (rn <= 100.0 * tol && ++sinceBest >= 5) { stalled = true; break; }
+    if (rn < 0.9 * best) {
+      best = rn;
+      sinceBest = 0;
+    } else if (rn <= 100.0 * tol && ++sinceBest >= 5) {
+      stalled = true;
+      break;
+    }
   }
   // Stalled at machine precision (no ascent step exists any more) with the torques met to within 100 tol:
   // as close as double precision gets for the steep forces of large exponents.
-  if (e.r.cwiseAbs().maxCoeff() <= tol || (stalled && e.r.cwiseAbs().maxCoeff() <= 100.0 * tol)) res.converged = true;
-  res.lambda.setZero();
-  res.lambda.head(m) = lambda;
-  res.residual_inf = e.r.cwiseAbs().maxCoeff();
+  const double rn = e.r.cwiseAbs().maxCoeff();
+  res.converged = rn <= tol || (stalled && rn <= 100.0 * tol);
+  res.lambda = lambda;
+  res.residual_inf = rn;
   return res;
 }
+
 
 // ---------------------------------------------------------------------------------------------------
 // Bounded-variable least squares (Stark & Parker 1995): min ||A F - T|| over 0 <= F <= u.
@@ -639,8 +649,9 @@ void solveFrameWith(const ForceProblem& fp, const ForceOptions& o, SepSolver sol
   const bool dual = solver == dualSepSolver;
   DualResult d;
   if (dual) {
-    // Fast path: a few dual Newton iterations settle almost every frame.
-    d = solveDualContinuation(P, o.torque_tolerance_Nm, 30, s.iterations);
+    // Fast path: a few dual Newton iterations settle almost every frame (3-6 for p = 2 on the bundled trial);
+    // one that needs more is first checked for feasibility.
+    d = solveDualContinuation(P, o.torque_tolerance_Nm, P.p == 2.0 ? 12 : 30, s.iterations);
     if (d.converged) {
       scatter(P, var, d.x, s);
       s.status = FrameStatus::Optimal;

@@ -1,0 +1,146 @@
+// Google Benchmarks of the core stages, single thread, per frame (cycling through the 69 frames of the
+// bundled trial so that every phase of gait, infeasible push-off frames included, is in the average) and
+// for the whole trial. Run: build/release/bench/lemmm_bench --benchmark_repetitions=10
+// --benchmark_report_aggregates_only=true (docs/performance.md).
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "lemmm/pipeline.hpp"
+
+namespace lemmm {
+namespace {
+
+struct Fixture {
+  std::shared_ptr<const Model> model = loadModel(defaultModelPath());
+  Trial trial;
+  PreparedTrial prepared;
+  std::vector<FrameTorques> torques;
+  Fixture() {
+    std::ifstream in(defaultDataDir() + "/trials/winter_gait.json");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const auto j = nlohmann::json::parse(ss.str());
+    trial.time_s = j["time"].get<std::vector<double>>();
+    trial.foot_angles = FootAngles::Film;
+    for (int c = 0; c < kNumCoords; ++c) {
+      const std::string id(kCoordIds[static_cast<std::size_t>(c)]);
+      trial.coordinates_rad[static_cast<std::size_t>(c)] = j["coordinates"][id].get<std::vector<double>>();
+      trial.speeds_rad_s[static_cast<std::size_t>(c)] = j["speeds"][id].get<std::vector<double>>();
+      if (c < kNumTorqueCoords) trial.torques_Nm[static_cast<std::size_t>(c)] = j["torques"][id].get<std::vector<double>>();
+    }
+    prepared = prepareTrial(*model, trial);
+    for (std::size_t i = 0; i < prepared.frames.size(); ++i) torques.push_back(frameTorques(trial, i));
+  }
+};
+
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+void BM_Geometry(benchmark::State& state) {
+  const Fixture& f = fixture();
+  GeometryData g(*f.model);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    computeGeometry(*f.model, f.prepared.frames[i], g);
+    benchmark::DoNotOptimize(g.muscles.data());
+    i = (i + 1) % f.prepared.frames.size();
+  }
+  state.SetLabel("one frame, 43 muscles: lengths, moment arms, velocities, moment vectors");
+}
+BENCHMARK(BM_Geometry);
+
+void BM_MuscleState(benchmark::State& state) {
+  const Fixture& f = fixture();
+  std::vector<GeometryData> g;
+  for (const auto& fr : f.prepared.frames) {
+    g.emplace_back(*f.model);
+    computeGeometry(*f.model, fr, g.back());
+  }
+  std::vector<MuscleState> s(f.model->muscles.size());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < f.model->muscles.size(); ++k)
+      computeMuscleState(*f.model, f.model->muscles[k].params, g[i].muscles[k].mt_length_m,
+                         g[i].muscles[k].mt_shortening_velocity_m_s, s[k]);
+    benchmark::DoNotOptimize(s.data());
+    i = (i + 1) % g.size();
+  }
+  state.SetLabel("one frame, 43 muscles: equilibrium, fiber velocity, static and dynamic force");
+}
+BENCHMARK(BM_MuscleState);
+
+std::vector<ForceProblem> problems(const Criterion& c) {
+  const Fixture& f = fixture();
+  std::vector<ForceProblem> out;
+  FrameOutput fo(*f.model);
+  ForceOptions o;
+  o.criterion = c;
+  for (std::size_t i = 0; i < f.prepared.frames.size(); ++i) {
+    computeFrame(*f.model, f.prepared.frames[i], Stage::MuscleState, f.torques[i], o, fo);
+    buildForceProblem(*f.model, fo.geometry, fo.states, f.torques[i].given, f.torques[i].torque_Nm, c, fo.problem);
+    out.push_back(fo.problem);
+  }
+  return out;
+}
+
+void forcesBenchmark(benchmark::State& state, SolverKind solver) {
+  const std::vector<ForceProblem> p = problems(Criterion{});
+  ForceOptions o;
+  o.solver = solver;
+  ForceSolution s;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    solveForces(p[i], o, s);
+    benchmark::DoNotOptimize(s.force_N.data());
+    i = (i + 1) % p.size();
+  }
+}
+
+void BM_Forces_DualNewton(benchmark::State& state) {
+  forcesBenchmark(state, SolverKind::DualNewton);
+  state.SetLabel("one frame, p = 2, default solver (64 feasible + 5 infeasible frames)");
+}
+BENCHMARK(BM_Forces_DualNewton);
+
+void BM_Forces_Ipopt(benchmark::State& state) {
+  forcesBenchmark(state, SolverKind::Ipopt);
+  state.SetLabel("one frame, p = 2, Ipopt with MUMPS (exact Hessian)");
+}
+BENCHMARK(BM_Forces_Ipopt)->Unit(benchmark::kMicrosecond);
+
+void BM_PipelineFrame(benchmark::State& state) {
+  const Fixture& f = fixture();
+  FrameOutput out(*f.model);
+  const ForceOptions o;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    computeFrame(*f.model, f.prepared.frames[i], Stage::Forces, f.torques[i], o, out);
+    benchmark::DoNotOptimize(out.forces.force_N.data());
+    i = (i + 1) % f.prepared.frames.size();
+  }
+  state.SetLabel("geometry + muscle state + forces, one frame");
+}
+BENCHMARK(BM_PipelineFrame);
+
+void BM_PipelineTrial(benchmark::State& state) {
+  const Fixture& f = fixture();
+  FrameOutput out(*f.model);
+  const ForceOptions o;
+  for (auto _ : state) {
+    const PreparedTrial p = prepareTrial(*f.model, f.trial);
+    for (std::size_t i = 0; i < p.frames.size(); ++i) computeFrame(*f.model, p.frames[i], Stage::Forces, f.torques[i], o, out);
+    benchmark::DoNotOptimize(out.forces.force_N.data());
+  }
+  state.SetLabel("the bundled 69-frame trial, all three stages, one thread");
+}
+BENCHMARK(BM_PipelineTrial)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace lemmm
+
+BENCHMARK_MAIN();
