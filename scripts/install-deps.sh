@@ -17,7 +17,7 @@ BUILD_PACKAGES=(
   wrk                      # HTTP load benchmarks (bench/)
   python3 python3-matplotlib   # docs/validation.md plots (scripts/plot_validation.py)
 )
-RUNTIME_PACKAGES=(coinor-libipopt1v5 libcpp-httplib0.11 ca-certificates curl)
+RUNTIME_PACKAGES=(coinor-libipopt1v5 libcpp-httplib0.11 ca-certificates curl)  # the Dockerfile's final stage
 
 if [[ "${1:-}" == "--runtime" ]]; then
   wanted=("${RUNTIME_PACKAGES[@]}")

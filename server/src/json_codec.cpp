@@ -1,6 +1,8 @@
 #include "json_codec.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -491,162 +493,265 @@ Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view bo
 // -------------------------------------------------------------------------------------------------
 namespace {
 
-template <class F>
-ordered_json series(std::size_t n, F&& f) {
-  ordered_json a = ordered_json::array();
-  for (std::size_t i = 0; i < n; ++i) a.push_back(f(i));
-  return a;
-}
-
 constexpr std::array<const char*, 6> kMomentVectorKeys = {"hip_x", "hip_y", "hip_z", "knee_z", "ankle_z", "subtalar_x"};
 
-ordered_json warning(std::string code, std::string message, const std::string* muscle, const std::vector<std::size_t>* frames) {
-  ordered_json w;
-  w["code"] = std::move(code);
-  w["message"] = std::move(message);
-  if (muscle) w["muscle"] = *muscle;
-  if (frames) w["frames"] = *frames;
-  return w;
-}
+// Responses are large (the bundled trial's /muscle-state answer holds ~40 000 numbers), so they are written
+// straight into a string with the shortest round-trip formatting of each double (std::to_chars), instead of
+// building a JSON document first.
+class JsonWriter {
+ public:
+  explicit JsonWriter(std::size_t reserve) { out_.reserve(reserve); }
+  void beginObject() { sep(); out_ += '{'; first_ = true; }
+  void endObject() { out_ += '}'; first_ = false; }
+  void beginArray() { sep(); out_ += '['; first_ = true; }
+  void endArray() { out_ += ']'; first_ = false; }
+  void key(std::string_view k) {
+    sep();
+    writeString(k);
+    out_ += ':';
+    first_ = true;  // the value follows without a comma
+  }
+  void value(double v) {
+    sep();
+    if (!std::isfinite(v)) { out_ += "null"; return; }  // unreachable: compute() rejects non-finite results
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    out_.append(buf, r.ptr);
+  }
+  void value(int v) { value(static_cast<double>(v)); }
+  void value(std::size_t v) { sep(); out_ += std::to_string(v); }
+  void value(std::string_view s) { sep(); writeString(s); }
+  void value(const char* s) { value(std::string_view(s)); }
+  void value(bool b) { sep(); out_ += b ? "true" : "false"; }
+  template <class F>
+  void series(std::size_t n, F&& f) {
+    beginArray();
+    for (std::size_t i = 0; i < n; ++i) value(f(i));
+    endArray();
+  }
+  void raw(std::string_view json) { sep(); out_ += json; }
+  std::string take() { return std::move(out_); }
+
+ private:
+  void sep() {
+    if (!first_) out_ += ',';
+    first_ = false;
+  }
+  void writeString(std::string_view s) {
+    out_ += '"';
+    for (char c : s) {
+      switch (c) {
+        case '"': out_ += "\\\""; break;
+        case '\\': out_ += "\\\\"; break;
+        case '\n': out_ += "\\n"; break;
+        case '\t': out_ += "\\t"; break;
+        case '\r': out_ += "\\r"; break;
+        default:
+          if (static_cast<unsigned char>(c) < 0x20) {
+            char b[8];
+            std::snprintf(b, sizeof b, "\\u%04x", c);
+            out_ += b;
+          } else {
+            out_ += c;
+          }
+      }
+    }
+    out_ += '"';
+  }
+  std::string out_;
+  bool first_ = true;
+};
+
+struct Warning {
+  std::string code, message;
+  const std::string* muscle = nullptr;
+  std::vector<std::size_t> frames;
+  bool hasFrames = false;
+};
 
 }  // namespace
 
 std::string encodeResponse(const Model& model, const Request& req, const ComputeResult& res) {
   const std::size_t n = res.frames.size();
   const auto& frames = res.frames;
-  ordered_json out;
-  out["endpoint"] = std::string(endpointPath(req.endpoint));
-  out["model"] = {{"name", model.name}, {"muscles", model.muscles.size()}};
-  out["time"] = req.trial.time_s;
+  JsonWriter w(64 + n * model.muscles.size() * req.outputs.size() * 24);
+  std::vector<Warning> warnings;
+  w.beginObject();
+  w.key("endpoint");
+  w.value(endpointPath(req.endpoint));
+  w.key("model");
+  w.beginObject();
+  w.key("name");
+  w.value(model.name);
+  w.key("muscles");
+  w.value(model.muscles.size());
+  w.endObject();
+  w.key("time");
+  w.series(n, [&](std::size_t i) { return req.trial.time_s[i]; });
 
-  ordered_json units;
-  units["time"] = "s";
-  units["coordinates"] = "rad";
-  units["speeds"] = "rad/s";
-  for (Quantity q : req.outputs) units[std::string(quantityName(q))] = std::string(quantityUnit(q));
-  if (req.endpoint == Endpoint::Forces) {
-    units["frames.objective"] = "1";
-    units["frames.max_activation"] = "1";
-    units["frames.residuals"] = "N m";
-    if (req.options.reserves.enabled) units["frames.reserve_torques"] = "N m";
+  w.key("units");
+  w.beginObject();
+  w.key("time"); w.value("s");
+  w.key("coordinates"); w.value("rad");
+  w.key("speeds"); w.value("rad/s");
+  for (Quantity q : req.outputs) {
+    w.key(quantityName(q));
+    w.value(quantityUnit(q));
   }
-  out["units"] = units;
+  if (req.endpoint == Endpoint::Forces) {
+    w.key("frames.objective"); w.value("1");
+    w.key("frames.max_activation"); w.value("1");
+    w.key("frames.residuals"); w.value("N m");
+    if (req.options.reserves.enabled) { w.key("frames.reserve_torques"); w.value("N m"); }
+  }
+  w.endObject();
 
   // Coordinates and speeds as computed (joint convention), with the patella angle theta5.
-  ordered_json coords, speeds;
+  w.key("coordinates");
+  w.beginObject();
   for (int c = 0; c < kNumCoords; ++c) {
     const auto uc = static_cast<std::size_t>(c);
-    coords[std::string(kCoordIds[uc])] = series(n, [&](std::size_t i) { return res.prepared.frames[i].q_rad[uc]; });
-    speeds[std::string(kCoordIds[uc])] = series(n, [&](std::size_t i) { return res.prepared.frames[i].qdot_rad_s[uc]; });
+    w.key(kCoordIds[uc]);
+    w.series(n, [&](std::size_t i) { return res.prepared.frames[i].q_rad[uc]; });
   }
-  coords["patella_angle"] = series(n, [&](std::size_t i) { return frames[i].geometry.kin.theta5_rad; });
-  speeds["patella_angle"] = series(n, [&](std::size_t i) { return frames[i].geometry.kin.theta5_dot_rad_s; });
-  out["coordinates"] = coords;
-  out["speeds"] = speeds;
-  ordered_json warnings = ordered_json::array();
+  w.key("patella_angle");
+  w.series(n, [&](std::size_t i) { return frames[i].geometry.kin.theta5_rad; });
+  w.endObject();
+  w.key("speeds");
+  w.beginObject();
+  for (int c = 0; c < kNumCoords; ++c) {
+    const auto uc = static_cast<std::size_t>(c);
+    w.key(kCoordIds[uc]);
+    w.series(n, [&](std::size_t i) { return res.prepared.frames[i].qdot_rad_s[uc]; });
+  }
+  w.key("patella_angle");
+  w.series(n, [&](std::size_t i) { return frames[i].geometry.kin.theta5_dot_rad_s; });
+  w.endObject();
   if (res.prepared.anySpeedDerived()) {
-    ordered_json d;
-    std::vector<std::string> which;
+    std::size_t count = 0;
+    w.key("speeds_derived");
+    w.beginObject();
+    w.key("coordinates");
+    w.beginArray();
     for (int c = 0; c < kNumCoords; ++c)
-      if (res.prepared.speed_derived[static_cast<std::size_t>(c)]) which.emplace_back(kCoordIds[static_cast<std::size_t>(c)]);
-    d["coordinates"] = which;
-    d["method"] = kDerivedSpeedMethod;
-    out["speeds_derived"] = d;
-    warnings.push_back(warning("speeds_derived", "speeds of " + std::to_string(which.size()) +
-                                                     " coordinate(s) were not given and were derived from the coordinates (see speeds_derived)",
-                               nullptr, nullptr));
+      if (res.prepared.speed_derived[static_cast<std::size_t>(c)]) {
+        w.value(kCoordIds[static_cast<std::size_t>(c)]);
+        ++count;
+      }
+    w.endArray();
+    w.key("method");
+    w.value(kDerivedSpeedMethod);
+    w.endObject();
+    warnings.push_back({"speeds_derived", "speeds of " + std::to_string(count) +
+                                              " coordinate(s) were not given and were derived from the coordinates (see speeds_derived)", nullptr, {}, false});
   }
 
-  ordered_json muscles = ordered_json::object();
+  w.key("muscles");
+  w.beginObject();
   for (std::size_t m = 0; m < model.muscles.size(); ++m) {
     const Muscle& mu = model.muscles[m];
-    ordered_json mj = ordered_json::object();
+    w.key(mu.id);
+    w.beginObject();
     for (Quantity q : req.outputs) {
-      const std::string name(quantityName(q));
+      w.key(quantityName(q));
       switch (q) {
-        case Quantity::MtLength: mj[name] = series(n, [&](std::size_t i) { return frames[i].geometry.muscles[m].mt_length_m; }); break;
-        case Quantity::MtShorteningVelocity: mj[name] = series(n, [&](std::size_t i) { return frames[i].geometry.muscles[m].mt_shortening_velocity_m_s; }); break;
-        case Quantity::MomentArms: {
-          ordered_json a = ordered_json::object();
+        case Quantity::MtLength: w.series(n, [&](std::size_t i) { return frames[i].geometry.muscles[m].mt_length_m; }); break;
+        case Quantity::MtShorteningVelocity: w.series(n, [&](std::size_t i) { return frames[i].geometry.muscles[m].mt_shortening_velocity_m_s; }); break;
+        case Quantity::MomentArms:
+          w.beginObject();
           for (int c = 0; c < kNumCoords; ++c)
-            if (mu.crosses[static_cast<std::size_t>(c)])
-              a[std::string(kCoordIds[static_cast<std::size_t>(c)])] =
-                  series(n, [&](std::size_t i) { return frames[i].geometry.muscles[m].moment_arm_m[static_cast<std::size_t>(c)]; });
-          mj[name] = a;
+            if (mu.crosses[static_cast<std::size_t>(c)]) {
+              w.key(kCoordIds[static_cast<std::size_t>(c)]);
+              w.series(n, [&](std::size_t i) { return frames[i].geometry.muscles[m].moment_arm_m[static_cast<std::size_t>(c)]; });
+            }
+          w.endObject();
           break;
-        }
         case Quantity::MomentVectors: {
-          ordered_json a = ordered_json::object();
           auto mv = [&](std::size_t i) -> const MomentVectors& { return frames[i].geometry.muscles[m].moment_vectors; };
+          w.beginObject();
           if (mu.has_moment_vector[0])
-            for (int k = 0; k < 3; ++k) a[kMomentVectorKeys[static_cast<std::size_t>(k)]] = series(n, [&](std::size_t i) { return mv(i).hip_m[k]; });
-          if (mu.has_moment_vector[1]) a["knee_z"] = series(n, [&](std::size_t i) { return mv(i).knee_m.z(); });
+            for (int k = 0; k < 3; ++k) {
+              w.key(kMomentVectorKeys[static_cast<std::size_t>(k)]);
+              w.series(n, [&](std::size_t i) { return mv(i).hip_m[k]; });
+            }
+          if (mu.has_moment_vector[1]) { w.key("knee_z"); w.series(n, [&](std::size_t i) { return mv(i).knee_m.z(); }); }
           if (mu.has_moment_vector[2]) {
-            a["ankle_z"] = series(n, [&](std::size_t i) { return mv(i).ankle_m.z(); });
-            a["subtalar_x"] = series(n, [&](std::size_t i) { return mv(i).ankle_m.x(); });
+            w.key("ankle_z");
+            w.series(n, [&](std::size_t i) { return mv(i).ankle_m.z(); });
+            w.key("subtalar_x");
+            w.series(n, [&](std::size_t i) { return mv(i).ankle_m.x(); });
           }
-          mj[name] = a;
+          w.endObject();
           break;
         }
-        case Quantity::FiberLength: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].fiber_length_m; }); break;
-        case Quantity::TendonLength: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].tendon_length_m; }); break;
-        case Quantity::TendonStrain: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].tendon_strain; }); break;
-        case Quantity::PennationAngle: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].pennation_angle_rad; }); break;
-        case Quantity::FiberShorteningVelocity: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].fiber_shortening_velocity_m_s; }); break;
-        case Quantity::StaticForce: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].static_force_N; }); break;
-        case Quantity::TendonForce: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].tendon_force_N; }); break;
-        case Quantity::DynamicForce: mj[name] = series(n, [&](std::size_t i) { return frames[i].states[m].dynamic_force_N; }); break;
-        case Quantity::State: mj[name] = series(n, [&](std::size_t i) { return std::string(toString(frames[i].states[m].state)); }); break;
-        case Quantity::Force: mj[name] = series(n, [&](std::size_t i) { return frames[i].forces.force_N[m]; }); break;
+        case Quantity::FiberLength: w.series(n, [&](std::size_t i) { return frames[i].states[m].fiber_length_m; }); break;
+        case Quantity::TendonLength: w.series(n, [&](std::size_t i) { return frames[i].states[m].tendon_length_m; }); break;
+        case Quantity::TendonStrain: w.series(n, [&](std::size_t i) { return frames[i].states[m].tendon_strain; }); break;
+        case Quantity::PennationAngle: w.series(n, [&](std::size_t i) { return frames[i].states[m].pennation_angle_rad; }); break;
+        case Quantity::FiberShorteningVelocity: w.series(n, [&](std::size_t i) { return frames[i].states[m].fiber_shortening_velocity_m_s; }); break;
+        case Quantity::StaticForce: w.series(n, [&](std::size_t i) { return frames[i].states[m].static_force_N; }); break;
+        case Quantity::TendonForce: w.series(n, [&](std::size_t i) { return frames[i].states[m].tendon_force_N; }); break;
+        case Quantity::DynamicForce: w.series(n, [&](std::size_t i) { return frames[i].states[m].dynamic_force_N; }); break;
+        case Quantity::State: w.series(n, [&](std::size_t i) { return toString(frames[i].states[m].state); }); break;
+        case Quantity::Force: w.series(n, [&](std::size_t i) { return frames[i].forces.force_N[m]; }); break;
         case Quantity::Activation:
-          mj[name] = series(n, [&](std::size_t i) {
+          w.series(n, [&](std::size_t i) {
             const double d = frames[i].problem.upper_N[m];
             return d > 0.0 ? frames[i].forces.force_N[m] / d : 0.0;
           });
           break;
       }
     }
-    muscles[mu.id] = mj;
+    w.endObject();
     // Warnings of the muscle-state stage, per muscle with the frames concerned.
     if (req.endpoint != Endpoint::Geometry) {
-      std::vector<std::size_t> strain, velocity, unconverged, stretched;
+      Warning strain{"tendon_strain_high", "tendon strain at or above " +
+                                               std::to_string(static_cast<int>(std::lround(100 * model.mt.tendon_strain_warning))) +
+                                               " % (StatMusc's limit)", &mu.id, {}, true};
+      Warning velocity{"fiber_velocity_above_max", "fiber shortening velocity at or above V^max = 10 L_o^M/s: dynamic force set to 0", &mu.id, {}, true};
+      Warning unconverged{"equilibrium_not_converged", "fiber-tendon equilibrium residual above 1e-9 F_o^M: values are the solver's last iterate", &mu.id, {}, true};
+      Warning stretched{"overstretched", "musculotendon longer than L_s^T + 1.6 L_o^M cos(alpha_0): passive force only (the thesis would report zero)", &mu.id, {}, true};
       for (std::size_t i = 0; i < n; ++i) {
         const MuscleState& s = frames[i].states[m];
-        if (s.strain_warning) strain.push_back(i);
-        if (s.velocity_warning) velocity.push_back(i);
-        if (!s.converged) unconverged.push_back(i);
-        if (s.state == FiberState::Overstretched) stretched.push_back(i);
+        if (s.strain_warning) strain.frames.push_back(i);
+        if (s.velocity_warning) velocity.frames.push_back(i);
+        if (!s.converged) unconverged.frames.push_back(i);
+        if (s.state == FiberState::Overstretched) stretched.frames.push_back(i);
       }
-      if (!strain.empty())
-        warnings.push_back(warning("tendon_strain_high", "tendon strain at or above " +
-                                                             std::to_string(static_cast<int>(std::lround(100 * model.mt.tendon_strain_warning))) +
-                                                             " % (StatMusc's limit)", &mu.id, &strain));
-      if (!velocity.empty())
-        warnings.push_back(warning("fiber_velocity_above_max", "fiber shortening velocity at or above V^max = 10 L_o^M/s: dynamic force set to 0", &mu.id, &velocity));
-      if (!unconverged.empty())
-        warnings.push_back(warning("equilibrium_not_converged", "fiber-tendon equilibrium residual above 1e-9 F_o^M: values are the solver's last iterate", &mu.id, &unconverged));
-      if (!stretched.empty())
-        warnings.push_back(warning("overstretched", "musculotendon longer than L_s^T + 1.6 L_o^M cos(alpha_0): passive force only (the thesis would report zero)", &mu.id, &stretched));
+      for (Warning* x : {&strain, &velocity, &unconverged, &stretched})
+        if (!x->frames.empty()) warnings.push_back(std::move(*x));
     }
   }
-  out["muscles"] = muscles;
+  w.endObject();
 
-  ordered_json fr = ordered_json::object();
+  w.key("frames");
+  w.beginObject();
   if (req.endpoint == Endpoint::Forces && n > 0) {
-    fr["status"] = series(n, [&](std::size_t i) { return std::string(toString(frames[i].forces.status)); });
-    fr["objective"] = series(n, [&](std::size_t i) { return frames[i].forces.objective; });
-    fr["iterations"] = series(n, [&](std::size_t i) { return frames[i].forces.iterations; });
-    fr["max_activation"] = series(n, [&](std::size_t i) { return frames[i].forces.max_activation; });
-    ordered_json resid = ordered_json::object(), reserve = ordered_json::object();
+    w.key("status");
+    w.series(n, [&](std::size_t i) { return toString(frames[i].forces.status); });
+    w.key("objective");
+    w.series(n, [&](std::size_t i) { return frames[i].forces.objective; });
+    w.key("iterations");
+    w.series(n, [&](std::size_t i) { return static_cast<std::size_t>(frames[i].forces.iterations); });
+    w.key("max_activation");
+    w.series(n, [&](std::size_t i) { return frames[i].forces.max_activation; });
     const ForceProblem& p0 = frames[0].problem;
+    w.key("residuals");
+    w.beginObject();
     for (int r = 0; r < p0.rows; ++r) {
-      const std::string key(kCoordIds[static_cast<std::size_t>(p0.coord[static_cast<std::size_t>(r)])]);
-      resid[key] = series(n, [&](std::size_t i) { return frames[i].forces.residual_Nm[static_cast<std::size_t>(r)]; });
-      if (req.options.reserves.enabled)
-        reserve[key] = series(n, [&](std::size_t i) { return frames[i].forces.reserve_torque_Nm[static_cast<std::size_t>(r)]; });
+      w.key(kCoordIds[static_cast<std::size_t>(p0.coord[static_cast<std::size_t>(r)])]);
+      w.series(n, [&](std::size_t i) { return frames[i].forces.residual_Nm[static_cast<std::size_t>(r)]; });
     }
-    fr["residuals"] = resid;
-    if (req.options.reserves.enabled) fr["reserve_torques"] = reserve;
+    w.endObject();
+    if (req.options.reserves.enabled) {
+      w.key("reserve_torques");
+      w.beginObject();
+      for (int r = 0; r < p0.rows; ++r) {
+        w.key(kCoordIds[static_cast<std::size_t>(p0.coord[static_cast<std::size_t>(r)])]);
+        w.series(n, [&](std::size_t i) { return frames[i].forces.reserve_torque_Nm[static_cast<std::size_t>(r)]; });
+      }
+      w.endObject();
+    }
     std::vector<std::size_t> infeasible, other, reserved;
     for (std::size_t i = 0; i < n; ++i) {
       const FrameStatus s = frames[i].forces.status;
@@ -654,23 +759,44 @@ std::string encodeResponse(const Model& model, const Request& req, const Compute
       else if (s != FrameStatus::Optimal) other.push_back(i);
       if (req.options.reserves.enabled)
         for (int r = 0; r < p0.rows; ++r)
-          if (std::abs(frames[i].forces.reserve_torque_Nm[static_cast<std::size_t>(r)]) > 1e-3) { reserved.push_back(i); break; }
+          if (std::abs(frames[i].forces.reserve_torque_Nm[static_cast<std::size_t>(r)]) > 1e-3) {
+            reserved.push_back(i);
+            break;
+          }
     }
     if (!infeasible.empty())
-      warnings.push_back(warning("infeasible_frames", std::to_string(infeasible.size()) +
-                                                          " frame(s) cannot meet their torques with muscle forces within 0 <= F <= F^dyn: "
-                                                          "forces achieve the nearest achievable torque, residuals give the shortfall",
-                                 nullptr, &infeasible));
+      warnings.push_back({"infeasible_frames", std::to_string(infeasible.size()) +
+                                                   " frame(s) cannot meet their torques with muscle forces within 0 <= F <= F^dyn: "
+                                                   "forces achieve the nearest achievable torque, residuals give the shortfall",
+                          nullptr, infeasible, true});
     if (!other.empty())
-      warnings.push_back(warning("unsolved_frames", std::to_string(other.size()) + " frame(s) did not reach optimality (see frames.status)", nullptr, &other));
+      warnings.push_back({"unsolved_frames", std::to_string(other.size()) + " frame(s) did not reach optimality (see frames.status)", nullptr, other, true});
     if (!reserved.empty())
-      warnings.push_back(warning("reserves_used", std::to_string(reserved.size()) + " frame(s) use more than 1e-3 N m of reserve torque (see frames.reserve_torques)", nullptr, &reserved));
+      warnings.push_back({"reserves_used", std::to_string(reserved.size()) + " frame(s) use more than 1e-3 N m of reserve torque (see frames.reserve_torques)", nullptr, reserved, true});
   }
-  out["frames"] = fr;
+  w.endObject();
   if (req.endpoint != Endpoint::Forces && req.options_given)
-    warnings.push_back(warning("options_ignored", "options only affect /forces", nullptr, nullptr));
-  out["warnings"] = warnings;
-  return out.dump();
+    warnings.push_back({"options_ignored", "options only affect /forces", nullptr, {}, false});
+  w.key("warnings");
+  w.beginArray();
+  for (const Warning& x : warnings) {
+    w.beginObject();
+    w.key("code");
+    w.value(x.code);
+    w.key("message");
+    w.value(x.message);
+    if (x.muscle) { w.key("muscle"); w.value(*x.muscle); }
+    if (x.hasFrames) {
+      w.key("frames");
+      w.beginArray();
+      for (std::size_t f : x.frames) w.value(f);
+      w.endArray();
+    }
+    w.endObject();
+  }
+  w.endArray();
+  w.endObject();
+  return w.take();
 }
 
 std::string encodeProblem(const Problem& p) {

@@ -14,9 +14,7 @@ lemmm_test(core_tests LABEL unit
 if(LEMMM_BUILD_SERVER)
   lemmm_test(service_tests LABEL unit SOURCES json_codec_test.cpp worker_pool_test.cpp LIBS lemmm_service)
   lemmm_test(concurrency_tests LABEL concurrency SOURCES concurrency_test.cpp LIBS lemmm_service)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/validation_test.cpp)
-    lemmm_test(validation_tests LABEL unit SOURCES validation_test.cpp LIBS lemmm_service)
-  endif()
+  lemmm_test(validation_tests LABEL unit SOURCES validation_test.cpp LIBS lemmm_core)
 endif()
 # Allocation counting replaces global operator new: its own binary, and not under sanitizers (they own
 # the allocator).

@@ -269,3 +269,111 @@ TEST(MuscleStateCases, FastShorteningMuscleHasNoDynamicForceAndAWarning) {
 
 }  // namespace
 }  // namespace lemmm
+
+namespace lemmm {
+namespace {
+
+// A port of the thesis' equilibrium search (routines Iterate, AscendFL, DescendFL, CalcForc of Appendix
+// F) on the raw Block Data splines, to measure how our bracketed Newton solution differs from what its
+// bisection gives. Returns the normalized fiber length, or NaN where the thesis would not produce one
+// (slack, over-stretched and exact-optimum branches are left out: they are not iterations).
+double thesisFiberLength(const Model& m, const MuscleParameters& p, double lmt, double& error) {
+  const double lo = p.optimal_fiber_length_m, ca = std::cos(p.pennation_angle_rad), sa = std::sin(p.pennation_angle_rad);
+  const double ls = p.tendon_slack_length_m;
+  if (lmt <= ls + 0.4 * lo * ca || lmt >= ls + 1.6 * lo * ca) return std::nan("");
+  const double nlmt = lmt / lo, nls = ls / lo, nkt = 37.5 / nls;
+  double ntf2 = 0.0;
+  auto calc = [&](double l) {  // CalcForc: Error = Ntf1 - Ntf2
+    const double f = m.curves.active_force_length.value(l) + m.curves.passive_force_length.value(l);
+    const double c = std::sqrt(1.0 - (sa / l) * (sa / l));
+    ntf2 = nkt * (nlmt - l * c - nls);
+    return f * c - ntf2;
+  };
+  const double optimum = lo * ca + ls * (1.0 + 0.027 * ca);
+  double norml, incrm, start;
+  if (lmt < optimum) {  // AscendFL
+    norml = 0.7;
+    incrm = 0.15;
+    start = 0.7;
+  } else {  // DescendFL: which half of the descending limb
+    norml = 1.33;
+    const double e0 = calc(norml);
+    if (ntf2 < 0.0 || e0 > 0.0) { norml = 1.165; incrm = 0.0825; }
+    else { norml = 1.465; incrm = 0.0675; }
+    start = norml;
+  }
+  double err = calc(norml);
+  if (std::abs(err) <= 1e-6) { error = err; return norml; }
+  // Stage one: halving steps towards a sign change (15 at most).
+  std::vector<double> nm(16), er(16);
+  int j = 1;
+  bool found = false;
+  for (; j <= 15; ++j) {
+    const double inc = incrm / std::pow(2.0, j - 1);
+    const double prevErr = j == 1 ? err : er[static_cast<std::size_t>(j - 1)];
+    norml += prevErr < 0.0 ? inc : -inc;
+    nm[static_cast<std::size_t>(j)] = norml;
+    er[static_cast<std::size_t>(j)] = calc(norml);
+    if (std::abs(er[static_cast<std::size_t>(j)]) <= 1e-6) { error = er[static_cast<std::size_t>(j)]; return norml; }
+    if ((er[static_cast<std::size_t>(j)] > 0.0) != (prevErr > 0.0)) { found = true; break; }
+  }
+  if (!found) { error = calc(norml); return norml; }  // the thesis returns here, unconverged (goto 190)
+  // Stage two: bisection between the last two points (25 halvings), keeping the best of each sign.
+  const double a = j == 1 ? start : nm[static_cast<std::size_t>(j - 1)], b = nm[static_cast<std::size_t>(j)];
+  norml = 0.5 * (a + b);
+  double inc2 = std::abs(0.5 * (a + b) - b) / 2.0;
+  double e2 = calc(norml);
+  double nn = norml, ne = e2, pn = norml, pe = e2;
+  for (int k = 1; k <= 25 && std::abs(e2) > 1e-6; ++k) {
+    norml += e2 < 0.0 ? inc2 : -inc2;
+    inc2 /= 2.0;
+    e2 = calc(norml);
+    if (e2 < 0.0) { nn = norml; ne = e2; } else { pn = norml; pe = e2; }
+  }
+  if (std::abs(e2) > 1e-6) norml = std::abs(ne) >= pe ? pn : nn;
+  error = calc(norml);
+  return norml;
+}
+
+TEST(Equilibrium, DiffersFromTheThesisBisectionOnlyWithinItsTolerance) {
+  const Model& m = test::bundledModel();
+  const PreparedTrial p = prepareTrial(m, test::bundledTrial());
+  GeometryData g(m);
+  double worstL = 0.0, worstF = 0.0, worstThesisErr = 0.0;
+  int compared = 0, unconverged = 0;
+  for (const FrameCoordinates& f : p.frames) {
+    computeGeometry(m, f, g);
+    for (std::size_t i = 0; i < m.muscles.size(); ++i) {
+      const auto& par = m.muscles[i].params;
+      double err = 0.0;
+      const double lt = thesisFiberLength(m, par, g.muscles[i].mt_length_m, err);
+      if (std::isnan(lt)) continue;
+      MuscleState s;
+      computeMuscleState(m, par, g.muscles[i].mt_length_m, 0.0, s);
+      if (std::abs(err) > 1e-3) {  // the thesis prints a warning there and keeps the value
+        ++unconverged;
+        std::printf("  thesis search unconverged: %s, L~MT %.4f: thesis L~M %.4f (error %.2e), ours %.6f (residual %.1e)\n",
+                    m.muscles[i].id.c_str(), g.muscles[i].mt_length_m / par.optimal_fiber_length_m, lt, err,
+                    s.fiber_length_m / par.optimal_fiber_length_m, s.equilibrium_residual);
+        continue;
+      }
+      ++compared;
+      worstL = std::max(worstL, std::abs(lt - s.fiber_length_m / par.optimal_fiber_length_m));
+      worstThesisErr = std::max(worstThesisErr, std::abs(err));
+      const double fThesis = m.curves.active_force_length.value(lt) + m.curves.passive_force_length.value(lt);
+      worstF = std::max(worstF, std::abs(fThesis - s.static_force_N / par.max_isometric_force_N));
+    }
+  }
+  std::printf("thesis bisection vs ours on %d muscle-frames: max |dL~M| %.2e, max |dF~M| %.2e, thesis residual "
+              "up to %.2e; %d thesis searches unconverged\n", compared, worstL, worstF, worstThesisErr, unconverged);
+  EXPECT_GT(compared, 1000);
+  // Both solve the same equation. The differences: the thesis stops at |error| <= 1e-6 (or keeps the best
+  // bracket end, residual up to ~6e-6), and our curves are clamped at zero where the raw splines ring
+  // negative (down to -1.2e-4 F_o^M).
+  EXPECT_LT(worstL, 5e-5);
+  EXPECT_LT(worstF, 2e-4);
+  EXPECT_LE(unconverged, 2);
+}
+
+}  // namespace
+}  // namespace lemmm

@@ -1,0 +1,14 @@
+-- wrk script: POST the bundled trial (path from the environment, default /forces).
+local f = assert(io.open(os.getenv("LEMMM_TRIAL") or "data/trials/winter_gait.json", "r"))
+wrk.method = "POST"
+wrk.body = f:read("*a")
+f:close()
+wrk.headers["Content-Type"] = "application/json"
+wrk.path = os.getenv("LEMMM_PATH") or "/forces"
+
+done = function(summary, latency, requests)
+  io.write(string.format("requests/s %.1f, latency median %.2f ms, p90 %.2f ms, p99 %.2f ms, max %.2f ms, errors %d\n",
+    summary.requests / (summary.duration / 1e6), latency:percentile(50) / 1000, latency:percentile(90) / 1000,
+    latency:percentile(99) / 1000, latency.max / 1000,
+    summary.errors.connect + summary.errors.read + summary.errors.write + summary.errors.status + summary.errors.timeout))
+end
