@@ -46,10 +46,15 @@ info:
     A request body is validated as a whole before anything is computed, so a 422 lists every problem of
     the trial (at most 50; `detail` gives the total). Nothing is partially computed and silently returned.
 
-    * 400: the body is not JSON (or the HTTP request itself is malformed);
-    * 413: the body is larger than the server's limit (`--max-body-bytes`, default 16 MiB);
+    * 411: a POST (to any path) with neither `Content-Length` nor `Transfer-Encoding`: refused at once,
+      ahead of every other check (chunked bodies are accepted);
+    * 413: the body, sent with `Content-Length` or chunked, is larger than the server's limit
+      (`--max-body-bytes`, default 16 MiB);
     * 415: the Content-Type is not `application/json` (parameters such as `charset` are allowed);
-    * 422: well-formed JSON that is not a valid trial;
+    * 400: the body is not JSON, with the JSON pointer of the place where parsing broke (or the HTTP
+      request itself is malformed);
+    * 422: well-formed JSON that is not a valid trial, including a number beyond the range of double
+      precision (such as `1e400`) and the input limits (see `Trial`);
     * 404: any other path, **and any method not listed here on a listed path** (for instance `GET /forces`
       or `DELETE /healthz`): the server answers 404, not 405, with the `NotFound` problem;
     * 503: the worker queue is full (retry after `Retry-After` seconds);
@@ -97,6 +102,8 @@ paths:
                 $ref: '#/components/schemas/GeometryResponse'
         '400':
           $ref: '#/components/responses/MalformedJson'
+        '411':
+          $ref: '#/components/responses/LengthRequired'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -137,6 +144,8 @@ paths:
                 $ref: '#/components/schemas/MuscleStateResponse'
         '400':
           $ref: '#/components/responses/MalformedJson'
+        '411':
+          $ref: '#/components/responses/LengthRequired'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -179,6 +188,8 @@ paths:
                 $ref: '#/components/schemas/ForcesResponse'
         '400':
           $ref: '#/components/responses/MalformedJson'
+        '411':
+          $ref: '#/components/responses/LengthRequired'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -281,6 +292,38 @@ components:
       minItems: 1
       items:
         type: number
+    TorqueInputSeries:
+      description: |
+        One torque (N m) per `time` entry, each of magnitude at most 1e5 N m (a larger one is a 422 at
+        `/torques/<id>/<i>`).
+      type: array
+      minItems: 1
+      items:
+        type: number
+        minimum: -100000
+        maximum: 100000
+    SpeedLimitRad:
+      description: |
+        The speed limit with angles in rad: every given speed of magnitude at most 1000 rad/s (a larger
+        one is a 422 at `/speeds/<id>/<i>`).
+      type: object
+      additionalProperties:
+        type: array
+        items:
+          type: number
+          minimum: -1000
+          maximum: 1000
+    SpeedLimitDeg:
+      description: |
+        The speed limit with `units.angle` `deg`: every given speed of magnitude at most 1000 rad/s, that
+        is 57295.78 deg/s (a larger one is a 422 at `/speeds/<id>/<i>`).
+      type: object
+      additionalProperties:
+        type: array
+        items:
+          type: number
+          minimum: -57295.77951308232
+          maximum: 57295.77951308232
     CoordinateInputs:
       description: |
         Series keyed by coordinate id. A coordinate left out is zero. Unknown keys are a 422 at
@@ -305,23 +348,24 @@ components:
     TorqueInputs:
       description: |
         Joint torques (generalized forces, N m, with the coordinate's sign, as OpenSim's inverse dynamics
-        reports them) keyed by torque coordinate id. Coordinates without a torque are not constrained.
+        reports them) keyed by torque coordinate id, each of magnitude at most 1e5 N m. Coordinates without
+        a torque are not constrained. Validated by every endpoint (limit included), used only by `/forces`.
         `mtp_angle` or any other key is a 422 at `/torques/<key>`.
       type: object
       additionalProperties: false
       properties:
         hip_flexion:
-          $ref: '#/components/schemas/InputSeries'
+          $ref: '#/components/schemas/TorqueInputSeries'
         hip_adduction:
-          $ref: '#/components/schemas/InputSeries'
+          $ref: '#/components/schemas/TorqueInputSeries'
         hip_rotation:
-          $ref: '#/components/schemas/InputSeries'
+          $ref: '#/components/schemas/TorqueInputSeries'
         knee_angle:
-          $ref: '#/components/schemas/InputSeries'
+          $ref: '#/components/schemas/TorqueInputSeries'
         ankle_angle:
-          $ref: '#/components/schemas/InputSeries'
+          $ref: '#/components/schemas/TorqueInputSeries'
         subtalar_angle:
-          $ref: '#/components/schemas/InputSeries'
+          $ref: '#/components/schemas/TorqueInputSeries'
     Units:
       description: Units of the request's angles; torques are always N m and time s.
       type: object
@@ -373,9 +417,10 @@ components:
               type: boolean
               default: true
             optimal_torque_Nm:
-              description: Optimal torque of every reserve actuator (N m).
+              description: Optimal torque of every reserve actuator (N m), from 0.001 to 10000.
               type: number
-              exclusiveMinimum: 0
+              minimum: 0.001
+              maximum: 10000
               default: 1
     Options:
       description: |
@@ -396,24 +441,41 @@ components:
     Trial:
       description: |
         A trial: `time` and per-coordinate series, each with one value per `time` entry. Unknown keys at
-        any level are a 422 at their pointer. Validation rules the schema cannot express, each a 422:
-        `time` strictly increasing (pointer `/time/<i>` of the first sample that is not later than the one
-        before it); every series as long as `time` (pointer of the series); every value a finite number
-        (pointer of the element); each given coordinate within the model's range (`GET /model`
-        `coordinates[].range_rad`, after conversion to radians and, for film angles, to the joint
-        convention; pointer of the element; film-plane angles must lie strictly within ±90°); a speed only
-        for a coordinate that `coordinates` gives (`/speeds/<id>`); with a single frame, a speed for every
-        given coordinate (`/speeds/<id>`).
+        any level are a 422 at their pointer. Every value must be a finite number (pointer of the element;
+        a number beyond the range of double precision, such as `1e400`, is a 422 at its pointer too, but
+        reported alone, since the body is not read any further).
+
+        **Input limits** (far beyond human motion; they keep every computed quantity finite), each a 422 at
+        the pointer of the offending value: |`time`| ≤ 1e6 s and consecutive times at least 1e-6 s apart
+        (`/time/<i>` of the later one); |speed| ≤ 1000 rad/s, in the request's unit (57295.78 deg/s with
+        `units.angle` `deg`; film-plane rates as given; speeds derived from the coordinates are not limited)
+        (`/speeds/<id>/<i>`); |torque| ≤ 1e5 N m (`/torques/<id>/<i>`). The schema states these limits
+        except the time step.
+
+        Validation rules the schema cannot express, each a 422: `time` strictly increasing (pointer
+        `/time/<i>` of every sample that is not later than the one before it); the minimum time step (see
+        above); every series as long as `time` (pointer of the series); each given coordinate within the
+        model's range (`GET /model` `coordinates[].range_rad`, after conversion to radians and, for film
+        angles, to the joint convention; pointer of the element; film-plane angles must lie strictly within
+        ±90°); a speed only for a coordinate that `coordinates` gives (`/speeds/<id>`); with a single frame,
+        a speed for every given coordinate (`/speeds/<id>`). The rules that depend on `time` (series
+        lengths, the limits of `time`, coordinate ranges, the single-frame speeds) are checked only once
+        `time` is a valid, strictly increasing series; until then only the problems of `time` itself are
+        listed for them.
       type: object
       additionalProperties: false
       required: [time]
       properties:
         time:
-          description: Times of the frames (s), strictly increasing, at least one.
+          description: |
+            Times of the frames (s), strictly increasing, at least one; each of magnitude at most 1e6 s, and
+            consecutive times at least 1e-6 s apart.
           type: array
           minItems: 1
           items:
             type: number
+            minimum: -1000000
+            maximum: 1000000
         units:
           $ref: '#/components/schemas/Units'
         foot_angles:
@@ -434,7 +496,8 @@ components:
             that has none is derived from the coordinates along `time` (natural cubic spline, film angles
             differentiated as film angles then converted), which the response reports in `speeds_derived`
             and a `speeds_derived` warning. A single-frame trial must give the speed of every coordinate it
-            gives.
+            gives. Each given speed is of magnitude at most 1000 rad/s (57295.78 deg/s), in the request's
+            unit (see `SpeedLimitRad`, `SpeedLimitDeg`).
           $ref: '#/components/schemas/CoordinateInputs'
         torques:
           $ref: '#/components/schemas/TorqueInputs'
@@ -448,6 +511,23 @@ components:
             $ref: '#/components/schemas/Quantity'
         options:
           $ref: '#/components/schemas/Options'
+      # The speed limit (1000 rad/s) in the unit of the request's angles.
+      if:
+        required: [units]
+        properties:
+          units:
+            required: [angle]
+            properties:
+              angle:
+                const: deg
+      then:
+        properties:
+          speeds:
+            $ref: '#/components/schemas/SpeedLimitDeg'
+      else:
+        properties:
+          speeds:
+            $ref: '#/components/schemas/SpeedLimitRad'
     GeometryTrial:
       description: A trial for `POST /geometry`; `outputs` takes geometry quantities only.
       allOf:
@@ -546,7 +626,7 @@ components:
         frames.residuals:
           const: N m
         frames.reserve_torques:
-          description: Present in every `/forces` response, with or without reserves.
+          description: Present exactly when `frames.reserve_torques` is, i.e. when `options.reserves` is enabled.
           const: N m
     JointCoordinates:
       description: |
@@ -839,7 +919,7 @@ components:
           description: Achieved minus required torque (N m) per constrained coordinate (zero when optimal; T* − T when infeasible).
           $ref: '#/components/schemas/TorqueSeries'
         reserve_torques:
-          description: Reserve actuator torques (N m) per constrained coordinate; only with `options.reserves` enabled.
+          description: Reserve actuator torques (N m) per constrained coordinate; present only with `options.reserves` enabled (and then `units` lists `frames.reserve_torques`).
           $ref: '#/components/schemas/TorqueSeries'
     ComputeResponse:
       description: The parts every compute response has.
@@ -881,6 +961,10 @@ components:
         - properties:
             endpoint:
               const: /geometry
+            units:
+              propertyNames:
+                not:
+                  pattern: '^frames\.'
             muscles:
               $ref: '#/components/schemas/GeometryMuscles'
             frames:
@@ -894,6 +978,10 @@ components:
         - properties:
             endpoint:
               const: /muscle-state
+            units:
+              propertyNames:
+                not:
+                  pattern: '^frames\.'
             muscles:
               $ref: '#/components/schemas/MuscleStateMuscles'
             frames:
@@ -909,7 +997,7 @@ components:
             endpoint:
               const: /forces
             units:
-              required: [frames.objective, frames.max_activation, frames.residuals, frames.reserve_torques]
+              required: [frames.objective, frames.max_activation, frames.residuals]
               properties:
                 frames.objective:
                   const: '1'
@@ -929,6 +1017,30 @@ components:
                   properties:
                     code:
                       const: options_ignored
+          # units lists frames.reserve_torques exactly when frames has it (reserves enabled).
+          if:
+            required: [frames]
+            properties:
+              frames:
+                required: [reserve_torques]
+                properties:
+                  reserve_torques:
+                    $ref: '#/components/schemas/TorqueSeries'
+          then:
+            properties:
+              units:
+                required: [frames.reserve_torques]
+                properties:
+                  frames.reserve_torques:
+                    const: N m
+          else:
+            properties:
+              units:
+                not:
+                  required: [frames.reserve_torques]
+                  properties:
+                    frames.reserve_torques:
+                      const: N m
 
     # ------------------------------------------------------------------ service
     Health:
@@ -1094,6 +1206,17 @@ components:
               const: Not found
             errors:
               maxItems: 0
+    Problem411:
+      allOf:
+        - $ref: '#/components/schemas/Problem'
+        - required: [detail]
+          properties:
+            status:
+              const: 411
+            title:
+              const: Length required
+            errors:
+              maxItems: 0
     Problem413:
       allOf:
         - $ref: '#/components/schemas/Problem'
@@ -1151,22 +1274,37 @@ components:
   responses:
     MalformedJson:
       description: |
-        The body is not valid JSON (title `Malformed JSON`; one error at pointer `""` giving the byte
-        offset). Also answered, with title `HTTP error 400`, no `detail` and no errors, when the HTTP
-        request itself is malformed, e.g. a POST without Content-Length (answered after the server's
-        5 s read timeout).
+        The body is not valid JSON (title `Malformed JSON`): one error, whose `pointer` is the JSON pointer
+        of the value being read where parsing broke (`message` and `detail` give the parser's message, with
+        line and column). Within an array that is the element being read (`{"time": [0.0, ` → `/time/1`;
+        `NaN` as the second value of `coordinates.knee_angle` → `/coordinates/knee_angle/1`), within an
+        object the member whose key was read last; `""` when the body is not JSON at all (`not json`, an
+        empty body) or has something after a complete JSON value. Also answered, with title
+        `HTTP error 400`, no `detail` and no errors, when the HTTP request itself is malformed (for instance
+        a body shorter than its Content-Length, answered after the server's 5 s read timeout).
       content:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem400'
+          examples:
+            truncated_body:
+              $ref: '#/components/examples/MalformedJsonProblem'
+    LengthRequired:
+      description: |
+        A POST with neither `Content-Length` nor `Transfer-Encoding`: the server cannot tell where its body
+        ends and refuses it at once, before any other check (Content-Type, size limit, and even the path: a
+        POST to an unknown path is answered 411 too). Chunked bodies are accepted and read under the same
+        size limit.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem411'
           example:
             type: about:blank
-            title: Malformed JSON
-            status: 400
-            detail: "The request body is not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 13: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"
-            errors:
-              - pointer: ''
-                message: not valid JSON (byte 13)
+            title: Length required
+            status: 411
+            detail: send the trial with a Content-Length header
+            errors: []
     PayloadTooLarge:
       description: The body is larger than the server's limit (`--max-body-bytes`).
       content:
@@ -1183,6 +1321,9 @@ components:
       description: |
         Well-formed JSON that is not a valid trial for this endpoint; `errors` lists every problem (at
         most 50), each with the JSON pointer of the offending value (`""` when the body is not an object).
+        A number beyond the range of double precision (`1e400`) is the one exception: parsing stops there,
+        so it is the only error listed (`detail`: "a number in the body is beyond the range of double
+        precision").
       content:
         application/problem+json:
           schema:
@@ -1193,7 +1334,9 @@ components:
     NotFound:
       description: |
         No resource: an unknown path, or a method the path does not support (the server answers 404, not
-        405). Not listed under each operation, since the server answers it outside them.
+        405). Not listed under each operation, since the server answers it outside them. A body sent to an
+        unknown path is read and discarded. (A POST with neither Content-Length nor Transfer-Encoding is
+        answered `LengthRequired` before routing, even on an unknown path.)
       content:
         application/problem+json:
           schema:
@@ -1325,3 +1468,19 @@ components:
             message: unknown coordinate; expected one of hip_flexion, hip_adduction, hip_rotation, knee_angle, ankle_angle, subtalar_angle, mtp_angle
           - pointer: /coordinates/knee_angle/1
             message: must be a number, got a string
+    MalformedJsonProblem:
+      summary: A body cut short inside the time array
+      description: |
+        The answer of `POST /forces` to the 15 bytes `{"time": [0.0, ` (also in `x-request`, whose `text`
+        the contract tests send as is): parsing broke at the second element of `time`.
+      x-request:
+        path: /forces
+        text: '{"time": [0.0, '
+      value:
+        type: about:blank
+        title: Malformed JSON
+        status: 400
+        detail: 'The request body is not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 16: syntax error while parsing value - unexpected end of input; expected ''['', ''{'', or a literal'
+        errors:
+          - pointer: /time/1
+            message: 'not valid JSON here: [json.exception.parse_error.101] parse error at line 1, column 16: syntax error while parsing value - unexpected end of input; expected ''['', ''{'', or a literal'

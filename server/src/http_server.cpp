@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <mutex>
 
 #include "json_codec.hpp"
@@ -60,28 +61,46 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
   svr.new_task_queue = [connections] { return new httplib::ThreadPool(connections); };
   svr.set_payload_max_length(cfg.max_body_bytes);
   svr.set_tcp_nodelay(true);  // small responses on kept-alive connections would otherwise wait ~40 ms (Nagle)
-  // Bodies must announce their length: cpp-httplib does not apply the payload limit to chunked uploads,
-  // so they are refused before any byte of the body is read.
+  // A POST must say how its body ends: without Content-Length or Transfer-Encoding cpp-httplib would wait
+  // for the read timeout. (Chunked bodies are read by the handlers below, which apply the size limit.)
   svr.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
-    if (req.method != "POST") return httplib::Server::HandlerResponse::Unhandled;
-    if (req.has_header("Transfer-Encoding") || !req.has_header("Content-Length")) {
-      sendProblem(res, simpleProblem(411, "Length required",
-                                     "send the trial with a Content-Length header (chunked transfer encoding is not accepted)"));
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    return httplib::Server::HandlerResponse::Unhandled;
+    if (req.method != "POST" || req.has_header("Transfer-Encoding") || req.has_header("Content-Length"))
+      return httplib::Server::HandlerResponse::Unhandled;
+    sendProblem(res, simpleProblem(411, "Length required", "send the trial with a Content-Length header"));
+    return httplib::Server::HandlerResponse::Handled;
   });
 
   auto compute_endpoint = [&](Endpoint ep) {
-    return [&, ep](const httplib::Request& req, httplib::Response& res) {
+    return [&, ep](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader) {
       const auto t0 = std::chrono::steady_clock::now();
-      if (!isJsonContentType(req.get_header_value("Content-Type"))) {
+      // Read the body ourselves: cpp-httplib 0.11 does not apply its payload limit to chunked bodies. The
+      // whole body is consumed (so that the connection stays in step) but at most the limit is kept.
+      std::string body;
+      bool tooLarge = false;
+      const bool read = reader([&](const char* data, std::size_t n) {
+        if (!tooLarge && body.size() + n <= cfg.max_body_bytes) {
+          body.append(data, n);
+        } else if (!tooLarge) {
+          tooLarge = true;
+          std::string().swap(body);
+        }
+        return true;
+      });
+      const std::string declared = req.get_header_value("Content-Length");
+      const bool declaredTooLarge = !declared.empty() && std::strtoull(declared.c_str(), nullptr, 10) > cfg.max_body_bytes;
+      if (tooLarge || (!read && declaredTooLarge)) {
+        sendProblem(res, simpleProblem(413, "Payload too large",
+                                       "the request body exceeds the server's limit of " + std::to_string(cfg.max_body_bytes) +
+                                           " bytes (--max-body-bytes); split the trial into shorter pieces"));
+      } else if (!read) {
+        sendProblem(res, simpleProblem(400, "Incomplete body", "the request body could not be read completely"));
+      } else if (!isJsonContentType(req.get_header_value("Content-Type"))) {
         sendProblem(res, simpleProblem(415, "Unsupported media type",
                                        "POST " + std::string(endpointPath(ep)) + " takes a JSON trial: send Content-Type: application/json (got \"" +
                                            req.get_header_value("Content-Type") + "\")"));
       } else {
         try {
-          const Request r = decodeRequest(model, ep, req.body);
+          const Request r = decodeRequest(model, ep, body);
           const ComputeResult c = compute(model, pool, r);
           res.status = 200;
           res.set_content(encodeResponse(model, r, c), kJson);
@@ -98,6 +117,18 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
   svr.Post("/geometry", compute_endpoint(Endpoint::Geometry));
   svr.Post("/muscle-state", compute_endpoint(Endpoint::MuscleState));
   svr.Post("/forces", compute_endpoint(Endpoint::Forces));
+
+  // Every other request that can carry a body: drain it (bounded: nothing is kept) and answer 404, so
+  // that neither an unbounded chunked body nor unread bytes reach cpp-httplib's own handling.
+  const auto drainAndRefuse = [](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader) {
+    reader([](const char*, std::size_t) { return true; });
+    sendProblem(res, simpleProblem(404, "Not found",
+                                   req.method + " " + req.path + ": no such resource (see GET /openapi.yaml)"));
+  };
+  svr.Post(R"(.*)", drainAndRefuse);
+  svr.Put(R"(.*)", drainAndRefuse);
+  svr.Patch(R"(.*)", drainAndRefuse);
+  svr.Delete(R"(.*)", drainAndRefuse);
 
   const std::string modelJson = encodeModel(model);
   svr.Get("/healthz", [&](const httplib::Request&, httplib::Response& res) {

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -110,15 +111,18 @@ bool readSeries(const json& v, const std::string& ptr, std::size_t expected, boo
   out.reserve(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
     const json& x = v[i];
+    // Invalid values keep their place (as NaN) so that later checks point at the right index.
     if (!x.is_number()) {
       err.add(ptr + "/" + std::to_string(i), "must be a number, got " + typeName(x));
       ok = false;
+      out.push_back(std::numeric_limits<double>::quiet_NaN());
       continue;
     }
     const double d = x.get<double>();
     if (!std::isfinite(d)) {
       err.add(ptr + "/" + std::to_string(i), "must be a finite number");
       ok = false;
+      out.push_back(std::numeric_limits<double>::quiet_NaN());
       continue;
     }
     out.push_back(d * scale);
@@ -190,7 +194,7 @@ void decodeOptions(const json& o, Request& r, Errors& err) {
           const std::string cp = ptr + "/" + escapePointerToken(c.key());
           if (c.key() == "optimal_torque_Nm") {
             const double t = c.value().is_number() ? c.value().get<double>() : -1.0;
-            if (!(std::isfinite(t) && t > 0.0)) err.add(cp, "must be a positive number (N m)");
+            if (!(std::isfinite(t) && t >= 1e-3 && t <= 1e4)) err.add(cp, "must be a number from 0.001 to 10000 (N m)");
             else r.options.reserves.optimal_torque_Nm = t;
           } else if (c.key() == "enabled") {
             if (!c.value().is_boolean()) err.add(cp, "must be true or false");
@@ -226,6 +230,8 @@ class PointerTracker : public nlohmann::json_sax<json> {
   }
   bool overflow = false;
   std::string message;
+  std::size_t end = 0;    // byte just past the failing token
+  std::string lastToken;  // its text
 
   bool null() override { return value(); }
   bool boolean(bool) override { return value(); }
@@ -257,8 +263,10 @@ class PointerTracker : public nlohmann::json_sax<json> {
     stack_.pop_back();
     return true;
   }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& ex) override {
+  bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& ex) override {
     overflow = ex.id == 406;  // out_of_range.406: number overflow
+    end = position;
+    lastToken = token;
     message = ex.what();
     // The failing value was not reported: count it, so that the pointer names it.
     value();
@@ -286,21 +294,32 @@ Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view bo
   try {
     doc = json::parse(body.begin(), body.end());
   } catch (const json::exception& e) {
-    PointerTracker tracker;
-    json::sax_parse(body.begin(), body.end(), &tracker);
-    Problem p;
-    if (tracker.overflow) {
-      // Well-formed JSON, but a number no double can hold: an invalid value, like any non-finite one.
-      p.status = 422;
-      p.title = "The trial is not valid";
-      p.detail = "a number in the body is beyond the range of double precision";
-      p.errors.push_back({tracker.pointer(), "must be a finite number (overflows double precision)"});
-    } else {
+    // Find where and why: overflowing numbers (well-formed JSON but values no double can hold: a 422 like
+    // any non-finite value) are replaced by 0 one by one, until the body parses (422, listing each) or a
+    // syntax error remains (400 at its place).
+    std::string text(body);
+    std::vector<ProblemItem> overflows;
+    for (;;) {
+      PointerTracker tracker;
+      if (json::sax_parse(text.begin(), text.end(), &tracker)) break;
+      if (tracker.overflow && overflows.size() < kMaxReportedErrors && tracker.end >= tracker.lastToken.size() &&
+          text.compare(tracker.end - tracker.lastToken.size(), tracker.lastToken.size(), tracker.lastToken) == 0) {
+        overflows.push_back({tracker.pointer(), "must be a finite number (overflows double precision)"});
+        text.replace(tracker.end - tracker.lastToken.size(), tracker.lastToken.size(), "0");
+        continue;
+      }
+      Problem p;
       p.status = 400;
       p.title = "Malformed JSON";
-      p.detail = std::string("The request body is not valid JSON: ") + e.what();
+      p.detail = std::string("The request body is not valid JSON: ") + (tracker.overflow ? e.what() : tracker.message);
       p.errors.push_back({tracker.pointer(), "not valid JSON here: " + tracker.message});
+      throw RequestError(std::move(p));
     }
+    Problem p;
+    p.status = 422;
+    p.title = "The trial is not valid";
+    p.detail = std::to_string(overflows.size()) + " number(s) in the body beyond the range of double precision";
+    p.errors = std::move(overflows);
     throw RequestError(std::move(p));
   }
   Errors err;

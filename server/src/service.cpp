@@ -35,6 +35,12 @@ ComputeResult compute(const Model& model, WorkerPool& pool, const Request& req) 
       }
       if (last == Stage::Forces) ok = ok && std::isfinite(f.forces.force_N[k]);
     }
+    if (last == Stage::Forces) {
+      ok = ok && std::isfinite(f.forces.objective) && std::isfinite(f.forces.max_activation);
+      for (int r = 0; r < f.problem.rows; ++r)
+        ok = ok && std::isfinite(f.forces.residual_Nm[static_cast<std::size_t>(r)]) &&
+             std::isfinite(f.forces.reserve_torque_Nm[static_cast<std::size_t>(r)]);
+    }
     for (double q : res.prepared.frames[i].qdot_rad_s) ok = ok && std::isfinite(q);
     if (!ok) throw std::runtime_error("non-finite result at frame " + std::to_string(i) + "; please report the trial");
   }

@@ -2,6 +2,7 @@
 // contract by lib/client.mjs (status documented for the operation, media type documented for the status,
 // body valid against the schema); the tests below then check what a schema cannot say.
 import assert from 'node:assert/strict';
+import net from 'node:net';
 import { isDeepStrictEqual } from 'node:util';
 import { after, before, describe, test } from 'node:test';
 
@@ -154,15 +155,16 @@ describe('the contract document', () => {
     }
   });
 
-  test('every response example matches its schema, and the 422 example is what the server answers', async () => {
+  test('every response example matches its schema, and the 400 and 422 examples are what the server answers', async () => {
     const examples = responseExamples();
-    assert.ok(examples.some((e) => e.status === '422'), 'a 422 example');
+    // Examples with an x-request are sent (x-request.body as JSON, x-request.text as is) and compared.
+    for (const status of ['400', '422']) assert.ok(examples.some((e) => e.status === status && e.example['x-request']), `a ${status} example with an x-request`);
     for (const ex of examples) {
       const validate = validatorFor(ex.schema, `example-schema:${ex.method}:${ex.path}:${ex.status}:${ex.media}`);
       assert.ok(validate(ex.example.value), `example ${ex.name} (${ex.path} ${ex.status}) does not match its schema:\n${formatErrors(validate.errors)}`);
       const req = ex.example['x-request'];
       if (req) {
-        const res = await post(req.path, req.body);
+        const res = req.text !== undefined ? await api.call('POST', req.path, { body: req.text }) : await post(req.path, req.body);
         assert.equal(res.status, ex.example.value.status);
         assert.deepEqual(res.body, ex.example.value, `the server's answer differs from example ${ex.name}`);
       }
@@ -234,6 +236,7 @@ describe('the bundled trial (data/trials/winter_gait.json)', () => {
         assert.equal(fr.status.length, N_FRAMES);
         assert.deepEqual(Object.keys(fr.residuals), Object.keys(TRIAL.torques), 'one residual series per given torque');
         assert.equal(fr.reserve_torques, undefined, 'no reserves unless asked');
+        assert.equal(res.body.units['frames.reserve_torques'], undefined, 'no unit for reserve torques without reserves');
         // Frames that are not optimal are reported in warnings, never silently.
         const infeasible = fr.status.flatMap((s, i) => (s === 'infeasible' ? [i] : []));
         const w = res.body.warnings.find((x) => x.code === 'infeasible_frames');
@@ -253,6 +256,31 @@ describe('the bundled trial (data/trials/winter_gait.json)', () => {
     assert.equal(res.status, 200);
     checkComputeResponse('/forces', body, res, { frames: N_FRAMES, outputs: ['force'] });
     assert.deepEqual(Object.keys(res.body.frames.reserve_torques), Object.keys(TRIAL.torques));
+    assert.equal(res.body.units['frames.reserve_torques'], 'N m');
+  });
+
+  test('POST /forces: frames.reserve_torques and its unit are there exactly when reserves are enabled', async () => {
+    const cases = [
+      [undefined, false],
+      [true, true],
+      [false, false],
+      [{}, true],
+      [{ optimal_torque_Nm: 2 }, true],
+      [{ enabled: false, optimal_torque_Nm: 2 }, false],
+    ];
+    for (const [reserves, enabled] of cases) {
+      const body = { ...shortTrial(), torques: { knee_angle: [5, 6, 7] }, outputs: [] };
+      if (reserves !== undefined) body.options = { reserves };
+      assertRequestValid('/forces', body);
+      const res = await post('/forces', body);
+      const what = `reserves ${JSON.stringify(reserves)}`;
+      assert.equal(res.status, 200, `${what}: ${res.text.slice(0, 300)}`);
+      checkComputeResponse('/forces', body, res, { frames: 3, outputs: [] });
+      assert.deepEqual(Object.keys(res.body.units).filter((k) => k.startsWith('frames.')),
+        ['frames.objective', 'frames.max_activation', 'frames.residuals', ...(enabled ? ['frames.reserve_torques'] : [])], `units.frames.* with ${what}`);
+      assert.equal('reserve_torques' in res.body.frames, enabled, `frames.reserve_torques with ${what}`);
+      if (enabled) assert.deepEqual(Object.keys(res.body.frames.reserve_torques), ['knee_angle']);
+    }
   });
 
   test('derived speeds are reported in speeds_derived and a warning', async () => {
@@ -325,6 +353,8 @@ const INVALID = [
   { name: 'a series length mismatch', path: '/geometry', body: { time: [0, 0.1, 0.2], coordinates: { hip_flexion: [0, 0.1] } }, status: 422, pointers: ['/coordinates/hip_flexion'], schema: false },
   { name: 'a torque series length mismatch', path: '/forces', body: { time: [0, 0.1], torques: { knee_angle: [100] } }, status: 422, pointers: ['/torques/knee_angle'], schema: false },
   { name: 'a series that is not an array', path: '/geometry', body: { time: [0, 0.1], coordinates: { knee_angle: 0 } }, status: 422, pointers: ['/coordinates/knee_angle'], schema: true },
+  // Formerly also reported a spurious missing speed at /speeds/knee_angle.
+  { name: 'a single-frame series that is not an array (one error only)', path: '/geometry', body: { time: [0], coordinates: { knee_angle: 0 } }, status: 422, pointers: ['/coordinates/knee_angle'], schema: true },
   { name: 'coordinates not an object', path: '/geometry', body: { time: [0], coordinates: [] }, status: 422, pointers: ['/coordinates'], schema: true },
   { name: 'an unknown coordinate key', path: '/geometry', body: { time: [0, 0.1, 0.2], coordinates: { knee: [0, 0, 0] } }, status: 422, pointers: ['/coordinates/knee'], schema: true },
   { name: 'an unknown speed key', path: '/geometry', body: { time: [0, 0.1], speeds: { patella_angle: [0, 0] } }, status: 422, pointers: ['/speeds/patella_angle'], schema: true },
@@ -355,6 +385,28 @@ const INVALID = [
   { name: 'an unknown solver', path: '/forces', body: { ...ONE_FRAME_TORQUE, options: { solver: 'cplex' } }, status: 422, pointers: ['/options/solver'], schema: true },
   { name: 'bad reserves', path: '/forces', body: { ...ONE_FRAME_TORQUE, options: { reserves: { enabled: 3, optimal_torque_Nm: -1, foo: 1 } } }, status: 422, pointers: ['/options/reserves/enabled', '/options/reserves/foo', '/options/reserves/optimal_torque_Nm'], schema: true },
   { name: 'reserves neither boolean nor object', path: '/forces', body: { ...ONE_FRAME_TORQUE, options: { reserves: 'yes' } }, status: 422, pointers: ['/options/reserves'], schema: true },
+  // Input limits (Trial): |speed| <= 1000 rad/s, |torque| <= 1e5 N m, |time| <= 1e6 s, time step >= 1e-6 s.
+  { name: 'a speed above 1000 rad/s', path: '/muscle-state', body: shortTrial({ speeds: { hip_flexion: [2, 2, 2], knee_angle: [-5, 1000.5, -5], ankle_angle: [-1, -1, -1] } }), status: 422, pointers: ['/speeds/knee_angle/1'], schema: true },
+  { name: 'a speed below -1000 rad/s', path: '/geometry', body: shortTrial({ speeds: { hip_flexion: [2, 2, -1001], knee_angle: [-5, -5, -5], ankle_angle: [-1, -1, -1] } }), status: 422, pointers: ['/speeds/hip_flexion/2'], schema: true },
+  { name: 'a speed above 1000 rad/s given in deg/s', path: '/geometry', body: { time: [0], units: { angle: 'deg' }, coordinates: { knee_angle: [-30] }, speeds: { knee_angle: [-57296] } }, status: 422, pointers: ['/speeds/knee_angle/0'], schema: true },
+  { name: 'a film-plane rate above 1000 rad/s', path: '/geometry', body: { time: [0], foot_angles: 'film', coordinates: { ankle_angle: [0.1] }, speeds: { ankle_angle: [1200] } }, status: 422, pointers: ['/speeds/ankle_angle/0'], schema: true },
+  // Formerly a 200 with NaN dynamic forces serialised as null.
+  { name: 'a speed of 1e308 rad/s', path: '/forces', body: { time: [0], coordinates: { knee_angle: [-0.5] }, speeds: { knee_angle: [1e308] }, torques: { knee_angle: [1] }, outputs: ['dynamic_force'] }, status: 422, pointers: ['/speeds/knee_angle/0'], schema: true },
+  { name: 'a torque above 1e5 N m', path: '/forces', body: { ...shortTrial(), torques: { knee_angle: [5, 100001, 5] } }, status: 422, pointers: ['/torques/knee_angle/1'], schema: true },
+  { name: 'a torque below -1e5 N m (validated by /geometry too)', path: '/geometry', body: { time: [0, 0.1], torques: { hip_flexion: [-2e5, 0] } }, status: 422, pointers: ['/torques/hip_flexion/0'], schema: true },
+  { name: 'a time beyond 1e6 s', path: '/geometry', body: { time: [0, 1e6, 1000000.5] }, status: 422, pointers: ['/time/2'], schema: true },
+  { name: 'a time before -1e6 s', path: '/muscle-state', body: { time: [-2e6, 0] }, status: 422, pointers: ['/time/0'], schema: true },
+  { name: 'a time step below 1e-6 s', path: '/geometry', body: { time: [0, 0.5, 0.5000005, 1] }, status: 422, pointers: ['/time/2'], schema: false },
+  // Formerly a 200 with infinite derived speeds serialised as null.
+  { name: 'time steps of 1e-310 s', path: '/geometry', body: { time: [0, 1e-310, 2e-310], coordinates: { knee_angle: [-0.5, -0.4, -0.5] }, outputs: ['mt_shortening_velocity'] }, status: 422, pointers: ['/time/1', '/time/2'], schema: false },
+  {
+    name: 'several limits at once (all listed)',
+    path: '/forces',
+    body: { time: [0, 1e-7], coordinates: { knee_angle: [-0.5, -0.5] }, speeds: { knee_angle: [2000, -2000] }, torques: { knee_angle: [1e6, 0] } },
+    status: 422,
+    pointers: ['/speeds/knee_angle/0', '/speeds/knee_angle/1', '/torques/knee_angle/0', '/time/1'],
+    schema: true,
+  },
   {
     name: 'several problems at once (all listed)',
     path: '/forces',
@@ -387,22 +439,64 @@ describe('invalid trials → 422 with the offending pointers', () => {
   });
 });
 
+describe('input limits are inclusive', () => {
+  // The largest values the limits allow are accepted by the server and by the contract's schemas.
+  const AT_LIMITS = [
+    { name: 'times of ±1e6 s and a time step of exactly 1e-6 s', path: '/geometry', body: { time: [-1e6, 0, 1e-6, 1e6], outputs: ['mt_length'] } },
+    { name: 'speeds of ±1000 rad/s', path: '/muscle-state', body: { time: [0], coordinates: { hip_flexion: [0.1], knee_angle: [-0.5] }, speeds: { hip_flexion: [-1000], knee_angle: [1000] }, outputs: ['dynamic_force'] } },
+    { name: 'a speed of 1000 rad/s given in deg/s', path: '/geometry', body: { time: [0], units: { angle: 'deg' }, coordinates: { knee_angle: [-30] }, speeds: { knee_angle: [57295.77951308232] }, outputs: ['mt_shortening_velocity'] } },
+    { name: 'a speed above 1000 but below the limit in deg/s', path: '/geometry', body: { time: [0], units: { angle: 'deg' }, coordinates: { knee_angle: [-30] }, speeds: { knee_angle: [-50000] }, outputs: ['mt_shortening_velocity'] } },
+    { name: 'torques of ±1e5 N m', path: '/forces', body: { time: [0, 0.01], torques: { knee_angle: [1e5, -1e5] }, outputs: ['force'] } },
+  ];
+  for (const c of AT_LIMITS) {
+    test(`POST ${c.path}: ${c.name} → 200`, async () => {
+      assertRequestValid(c.path, c.body);
+      const res = await post(c.path, c.body);
+      assert.equal(res.status, 200, res.text.slice(0, 300));
+      checkComputeResponse(c.path, c.body, res, { frames: c.body.time.length, outputs: c.body.outputs });
+    });
+  }
+});
+
 // ------------------------------------------------------------------------------------------ transport errors
 
 describe('transport errors', () => {
-  test('POST /forces: malformed JSON → 400 at ""', async () => {
-    const res = await api.call('POST', '/forces', { body: '{"time": [0,' });
-    assert.equal(res.status, 400);
-    assert.equal(res.contentType, 'application/problem+json');
-    assert.equal(res.body.title, 'Malformed JSON');
-    assert.deepEqual(pointers(res), ['']);
-  });
+  // Malformed JSON: one error at the pointer of the value being read where parsing broke.
+  const MALFORMED = [
+    { name: 'a body cut short inside an array', path: '/forces', text: '{"time": [0.0, ', pointer: '/time/1' },
+    { name: 'NaN (not JSON) in a coordinate series', path: '/geometry', text: '{"time":[0,0.1],"coordinates":{"knee_angle":[0,NaN]}}', pointer: '/coordinates/knee_angle/1' },
+    { name: 'a bad literal in a torque series', path: '/forces', text: '{"time": [0, 1], "torques": {"knee_angle": [0, tru', pointer: '/torques/knee_angle/1' },
+    { name: 'nested arrays under a key that needs escaping', path: '/geometry', text: '{"a/b": [[1, 2], [3, x', pointer: '/a~1b/1/1' },
+    { name: 'a body that is not JSON at all', path: '/muscle-state', text: 'not json', pointer: '' },
+    { name: 'an empty body', path: '/geometry', text: '', pointer: '' },
+    { name: 'something after a complete JSON value', path: '/geometry', text: '{"time":[0]} trailing', pointer: '' },
+  ];
+  for (const c of MALFORMED) {
+    test(`POST ${c.path}: malformed JSON, ${c.name} → 400 at ${JSON.stringify(c.pointer)}`, async () => {
+      const res = await api.call('POST', c.path, { body: c.text });
+      assert.equal(res.status, 400, res.text.slice(0, 300));
+      assert.equal(res.contentType, 'application/problem+json');
+      assert.equal(res.body.title, 'Malformed JSON');
+      assert.deepEqual(pointers(res), [c.pointer]);
+      assert.match(res.body.detail, /line 1, column \d+/);
+    });
+  }
 
-  test('POST /geometry: NaN is not JSON → 400 at ""', async () => {
-    const res = await api.call('POST', '/geometry', { body: '{"time":[0,0.1],"coordinates":{"knee_angle":[0,NaN]}}' });
-    assert.equal(res.status, 400);
-    assert.deepEqual(pointers(res), ['']);
-  });
+  // A number no double can hold is a value problem (422), at its pointer, and the only error listed.
+  const OVERFLOW = [
+    { path: '/geometry', text: '{"time":[0,0.1,0.2],"coordinates":{"knee_angle":[0,1e400,0]}}', pointer: '/coordinates/knee_angle/1' },
+    { path: '/forces', text: '{"time":[0],"torques":{"knee_angle":[-1e400]}}', pointer: '/torques/knee_angle/0' },
+    { path: '/muscle-state', text: '{"time":[0, 0.1, 0.1],"speeds":{"knee_angle":[0, 1E+999, 0]}}', pointer: '/speeds/knee_angle/1' },
+  ];
+  for (const c of OVERFLOW) {
+    test(`POST ${c.path}: a number beyond double range → 422 at ${c.pointer} only`, async () => {
+      const res = await api.call('POST', c.path, { body: c.text });
+      assert.equal(res.status, 422, res.text.slice(0, 300));
+      assert.equal(res.contentType, 'application/problem+json');
+      assert.equal(res.body.title, 'The trial is not valid');
+      assert.deepEqual(pointers(res), [c.pointer]);
+    });
+  }
 
   test('POST /geometry: Content-Type text/plain → 415', async () => {
     const res = await api.call('POST', '/geometry', { body: JSON.stringify(shortTrial()), contentType: 'text/plain' });
@@ -425,9 +519,44 @@ describe('transport errors', () => {
     assert.equal(res.contentType, 'application/problem+json');
   });
 
-  test('POST /forces: no Content-Length → 400', async () => {
+  // 411: the body must announce its length; checked before the body is read and before anything else.
+  function assertLengthRequired(res) {
+    assert.equal(res.status, 411, `answered ${res.status}: ${res.text.slice(0, 200)}`);
+    assert.equal(res.contentType, 'application/problem+json');
+    assert.equal(res.body.title, 'Length required');
+    assert.deepEqual(pointers(res), []);
+  }
+
+  test('POST /forces: no Content-Length → 411 at once (not after the read timeout)', async () => {
+    const t0 = Date.now();
     const res = await api.raw('POST', '/forces', 'POST /forces HTTP/1.1\r\nHost: localhost\r\nContent-Type: application/json\r\nConnection: close\r\n\r\n');
-    assert.equal(res.status, 400);
+    assertLengthRequired(res);
+    assert.ok(Date.now() - t0 < 2500, `answered after ${Date.now() - t0} ms (the server's read timeout is 5 s)`);
+  });
+
+  // Chunked bodies are read by the server with the same size limit as Content-Length bodies.
+  test('POST /forces: a chunked valid trial → 200', async () => {
+    const res = await api.chunked('/forces', [TRIAL_TEXT.slice(0, 5000), TRIAL_TEXT.slice(5000)]);
+    assert.equal(res.status, 200, res.text.slice(0, 200));
+    assert.equal(Object.keys(res.body.muscles).length, 43);
+  });
+
+  test('POST /forces: a chunked body over the size limit → 413', async () => {
+    const padding = ' '.repeat(300 * 1024);
+    assert.ok(TRIAL_TEXT.length + padding.length > server.maxBodyBytes);
+    const res = await api.chunked('/forces', [TRIAL_TEXT, padding]);
+    assert.equal(res.status, 413, res.text.slice(0, 200));
+    assert.equal(res.contentType, 'application/problem+json');
+  });
+
+  test('POST /geometry: a chunked body with Content-Type text/plain → 415', async () => {
+    const res = await api.chunked('/geometry', [JSON.stringify(shortTrial())], 'text/plain');
+    assert.equal(res.status, 415, res.text.slice(0, 200));
+  });
+
+  test('POST /nope: a chunked POST to an unknown path → 404 (its body drained, not answered)', async () => {
+    const res = await api.chunked('/nope', ['{}']);
+    assert.equal(res.status, 404, res.text.slice(0, 200));
     assert.equal(res.contentType, 'application/problem+json');
   });
 
@@ -450,8 +579,7 @@ describe('transport errors', () => {
 
 // ------------------------------------------------------------------------------------------ known deviations
 
-// Where the server contradicts DESIGN.md section 6 (and so this contract). These are `todo` tests: they
-// run and report, but do not fail the suite until the server is fixed (then drop the todo).
+// Server bugs found by this suite, now fixed; kept as regression tests.
 /** Runs fn; a failure is rethrown with its message only (a todo test's stack trace says nothing new). */
 async function known(fn) {
   try {
@@ -463,26 +591,75 @@ async function known(fn) {
   }
 }
 
-describe('known deviations of the server from DESIGN.md section 6', () => {
-  test('POST /geometry: a number beyond double range (1e400) → 422 at its pointer', { todo: 'the server answers 500 (nlohmann out_of_range.406 escapes decodeRequest)' }, () => known(async () => {
-    const res = await api.call('POST', '/geometry', { body: '{"time":[0,0.1,0.2],"coordinates":{"knee_angle":[0,1e400,0]}}' });
-    assert.equal(res.status, 422, res.text);
-    assert.deepEqual(pointers(res), ['/coordinates/knee_angle/1']);
+/** The status codes of the HTTP/1.1 answers in `text`, one after the other (each framed by its Content-Length). */
+function statusesOf(text) {
+  const out = [];
+  let at = 0;
+  while (at < text.length) {
+    const sep = text.indexOf('\r\n\r\n', at);
+    const m = /^HTTP\/1\.[01] (\d{3})/.exec(text.slice(at, at + 16));
+    if (sep < 0 || !m) break;
+    out.push(Number(m[1]));
+    const len = /\r\ncontent-length:\s*(\d+)/i.exec(text.slice(at, sep));
+    at = sep + 4 + (len ? Number(len[1]) : 0);
+  }
+  return out;
+}
+
+/**
+ * Writes `first` on a fresh connection, waits for the server's first answer, then writes `then` on the same
+ * connection and collects whatever else the server sends for `waitMs` (or until it closes the connection).
+ */
+function rawExchange(first, then, waitMs = 800) {
+  const url = new URL(server.baseUrl);
+  return new Promise((resolve, reject) => {
+    let buf = '';
+    let sentThen = false;
+    let timer;
+    const sock = net.connect({ host: url.hostname, port: Number(url.port) }, () => sock.write(first));
+    const done = () => {
+      clearTimeout(timer);
+      sock.destroy();
+      resolve({ text: buf, statuses: statusesOf(buf) });
+    };
+    sock.setTimeout(10000, () => sock.destroy(new Error('no answer within 10 s')));
+    sock.on('data', (c) => {
+      buf += c.toString('latin1');
+      if (!sentThen && buf.includes('\r\n\r\n')) {
+        sentThen = true;
+        sock.write(then, () => {});
+        timer = setTimeout(done, waitMs);
+      }
+    });
+    sock.on('end', () => (sentThen ? done() : resolve({ text: buf, statuses: statusesOf(buf) })));
+    sock.on('error', (e) => (sentThen ? done() : reject(e)));
+  });
+}
+
+describe('hardening: refused bodies, pointers and limits (each was a server bug)', () => {
+  test('POST /geometry: a limit error after a non-number in the same series names its own element', () => known(async () => {
+    const res = await post('/geometry', { time: [0, 0.1], coordinates: { knee_angle: [-0.5, -0.5] }, speeds: { knee_angle: ['x', 2000] } });
+    assert.equal(res.status, 422);
+    assert.deepEqual(pointers(res), ['/speeds/knee_angle/0', '/speeds/knee_angle/1']);
   }));
 
-  test('POST /forces: a chunked body over the limit → 413', { todo: 'the server applies --max-body-bytes only to Content-Length bodies; chunked bodies of any size are computed' }, () => known(async () => {
-    const padding = ' '.repeat(300 * 1024);
-    const res = await api.chunked('/forces', [TRIAL_TEXT, padding]);
-    assert.equal(res.status, 413, `answered ${res.status}`);
+  test('POST /forces: a chunked body holding a request is read as the body, never answered as a request', () => known(async () => {
+    const inner = 'GET /healthz HTTP/1.1\r\nHost: localhost\r\n\r\n';
+    const { statuses, text } = await rawExchange(
+      'POST /forces HTTP/1.1\r\nHost: localhost\r\nContent-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n' +
+        `${inner.length.toString(16)}\r\n${inner}\r\n0\r\n\r\n`,
+      '',
+    );
+    assert.deepEqual(statuses, [400], text.slice(0, 300));  // "GET /healthz ..." is not JSON
   }));
 
-  test('POST /geometry: derived speeds that overflow are not returned as null', { todo: 'time steps of 1e-310 s give infinite derived speeds, serialised as null in a 200' }, () => known(async () => {
-    const res = await post('/geometry', { time: [0, 1e-310, 2e-310], coordinates: { knee_angle: [-0.5, -0.4, -0.5] }, outputs: ['mt_shortening_velocity'] });
+  test('POST /forces: a huge options.reserves.optimal_torque_Nm does not give null results', () => known(async () => {
+    const res = await post('/forces', { time: [0], torques: { knee_angle: [5] }, outputs: ['force'], options: { reserves: { optimal_torque_Nm: 1e300 } } });
     assert.ok(res.status === 422 || nonFinite(res.body).length === 0, `null at ${nonFinite(res.body ?? {}).slice(0, 5)}`);
   }));
 
-  test('POST /forces: extreme finite speeds do not give null forces', { todo: 'a speed of 1e308 rad/s gives NaN dynamic forces, serialised as null in a 200' }, () => known(async () => {
-    const res = await post('/forces', { time: [0], coordinates: { knee_angle: [-0.5] }, speeds: { knee_angle: [1e308] }, torques: { knee_angle: [1] }, outputs: ['dynamic_force'] });
-    assert.ok(res.status === 422 || nonFinite(res.body).length === 0, `null at ${nonFinite(res.body ?? {}).slice(0, 5)}`);
+  test('POST /geometry: a body that is not JSON is a 400 even when a number in it overflows first', () => known(async () => {
+    const res = await api.call('POST', '/geometry', { body: '{"time": [0, 1e400, x' });
+    assert.equal(res.status, 400, res.text.slice(0, 200));
   }));
 });

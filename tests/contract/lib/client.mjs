@@ -87,16 +87,32 @@ export function makeClient(baseUrl) {
     return out;
   }
 
-  /** POSTs `chunks` with Transfer-Encoding: chunked (no Content-Length). */
+  /**
+   * POSTs `chunks` with Transfer-Encoding: chunked (no Content-Length), on a connection of its own that is
+   * dropped after the first answer: the server answers 411 without reading the body, and whatever it makes
+   * of the unread rest must not reach another request through a pooled keep-alive socket. (Connection:
+   * keep-alive, so that the server does not close the connection under a body still being sent, which
+   * could reset it before the answer is read.)
+   */
   async function chunked(path, chunks, contentType = 'application/json') {
     const url = new URL(baseUrl + path);
     const res = await new Promise((resolve, reject) => {
       const req = http.request(
-        { host: url.hostname, port: url.port, path: url.pathname, method: 'POST', headers: { 'content-type': contentType, 'transfer-encoding': 'chunked' } },
+        {
+          host: url.hostname,
+          port: url.port,
+          path: url.pathname,
+          method: 'POST',
+          agent: false,
+          headers: { 'content-type': contentType, 'transfer-encoding': 'chunked', connection: 'keep-alive' },
+        },
         (r) => {
           const parts = [];
           r.on('data', (c) => parts.push(c));
-          r.on('end', () => resolve({ status: r.statusCode, contentType: r.headers['content-type'], text: Buffer.concat(parts).toString('utf8'), headers: new Headers(Object.entries(r.headers).map(([k, v]) => [k, String(v)])) }));
+          r.on('end', () => {
+            resolve({ status: r.statusCode, contentType: r.headers['content-type'], text: Buffer.concat(parts).toString('utf8'), headers: new Headers(Object.entries(r.headers).map(([k, v]) => [k, String(v)])) });
+            req.destroy();
+          });
           r.on('error', reject);
         },
       );

@@ -120,9 +120,11 @@ export function checkResponse(method, urlPath, res) {
     responses = op.responses;
     where = `${method.toUpperCase()} ${urlPath}`;
   } else {
-    // Unknown path or method: the contract says 404 with the NotFound problem.
+    // Unknown path or method: the contract says 404 with the NotFound problem; a POST without
+    // Content-Length or with Transfer-Encoding is refused (411) before routing, on any path.
     responses = { 404: SPEC.components.responses.NotFound };
-    where = `unmatched route ${method.toUpperCase()} ${urlPath} (components/responses/NotFound)`;
+    if (method.toUpperCase() === 'POST') responses[411] = SPEC.components.responses.LengthRequired;
+    where = `unmatched route ${method.toUpperCase()} ${urlPath} (components/responses/NotFound${method.toUpperCase() === 'POST' ? ', LengthRequired' : ''})`;
   }
   const code = String(res.status);
   const response = deref(responses[code] ?? responses[`${code[0]}XX`] ?? responses.default);
