@@ -53,11 +53,11 @@ TEST(WorkerPool, RethrowsTheFirstExceptionAfterAllChunksFinish) {
 }
 
 TEST(WorkerPool, ABoundedQueueRefusesWorkWhenFull) {
-  WorkerPool pool(1, 2);
   std::promise<void> release;
   std::shared_future<void> gate = release.get_future().share();
   std::atomic<bool> started{false};
-  ASSERT_TRUE(pool.trySubmit([&] { started = true; gate.wait(); }));
+  WorkerPool pool(1, 2);  // declared last: joined before the objects its task uses are destroyed
+  ASSERT_TRUE(pool.trySubmit([gate, &started] { started = true; gate.wait(); }));  // gate by value: it outlives this scope in the task
   while (!started) std::this_thread::yield();
   EXPECT_TRUE(pool.trySubmit([] {}));
   EXPECT_TRUE(pool.trySubmit([] {}));
