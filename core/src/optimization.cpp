@@ -576,11 +576,154 @@ void makeSep(const ForceProblem& fp, const ForceOptions& o, const std::array<dou
   P.n = n;
 }
 
+// Primal active-set Newton method: the fallback when the dual Newton method stalls (large exponents,
+// where the forces are infinitely steep functions of the multipliers at zero force). From the dual's last
+// iterate, variables at a bound form the working set; Newton steps on the equality-constrained problem of
+// the free variables (diagonal Hessian, a 6x6 Schur complement per step) restore the torques and the
+// stationarity; a step blocked by a bound adds that variable to the working set, and a working-set variable
+// whose multiplier has the wrong sign leaves it. In activation units (scaleToActivations).
+bool primalActiveSet(const SepProblem& Pin, double tol, std::array<double, kMaxVars>& xio, int& iterations) {
+  std::array<double, kMaxVars> sc{};
+  const SepProblem P = scaleToActivations(Pin, sc);
+  const int n = P.n, m = P.m;
+  std::array<double, kMaxVars> x{};
+  for (int j = 0; j < n; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    x[uj] = std::clamp(xio[uj] / sc[uj], P.l[uj], P.u[uj]);
+  }
+  enum : char { Free, AtLower, AtUpper };
+  std::array<char, kMaxVars> w{};
+  const double eb = 1e-12;
+  for (int j = 0; j < n; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    w[uj] = x[uj] <= P.l[uj] + eb ? AtLower : (x[uj] >= P.u[uj] - eb ? AtUpper : Free);
+    if (w[uj] == AtLower) x[uj] = P.l[uj];
+    if (w[uj] == AtUpper) x[uj] = P.u[uj];
+  }
+  auto torqueResidual = [&](Vec6& r) {
+    r = P.b;
+    for (int j = 0; j < n; ++j) r.noalias() -= P.A.col(j) * x[static_cast<std::size_t>(j)];
+    return r.cwiseAbs().maxCoeff();  // rows beyond m are zero
+  };
+  // Tolerance on the scaled rows: the worst row scale maps it back to at most `tol` N m.
+  double rowmin = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < m; ++r) {
+    double rmax = 0.0;
+    for (int j = 0; j < n; ++j) rmax = std::max(rmax, std::abs(Pin.A(r, j) * sc[static_cast<std::size_t>(j)]));
+    if (rmax > 0.0) rowmin = std::min(rowmin, 1.0 / rmax);
+  }
+  const double rtol = std::isfinite(rowmin) ? tol * rowmin : tol;
+  const double p = P.p;
+  for (int it = 0; it < 200; ++it) {
+    iterations = it + 1;
+    Vec6 r;
+    const double rn = torqueResidual(r);
+    // Newton step on the free variables: minimise g.d + d.H.d/2 subject to A_F d = r.
+    std::array<double, kMaxVars> g{}, hinv{};
+    Mat6 S = Mat6::Zero();
+    Vec6 Ahg = Vec6::Zero();
+    int nfree = 0;
+    // Curvatures of nearly inactive muscles vanish for p > 2 (h ~ x^(p-2)); floored at 1e-6 of the largest,
+    // they take bounded steps instead of swamping the Schur complement with round-off.
+    double hmax = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const auto uj = static_cast<std::size_t>(j);
+      if (w[uj] != Free) continue;
+      const double a = std::abs(x[uj]);
+      hmax = std::max(hmax, p * (p - 1.0) * P.c[uj] * std::pow(a, p - 2.0));
+    }
+    for (int j = 0; j < n; ++j) {
+      const auto uj = static_cast<std::size_t>(j);
+      if (w[uj] != Free) continue;
+      ++nfree;
+      const double a = std::abs(x[uj]), sgn = x[uj] < 0.0 ? -1.0 : 1.0;
+      g[uj] = p * P.c[uj] * std::pow(a, p - 1.0) * sgn;
+      const double h = std::max(p * (p - 1.0) * P.c[uj] * std::pow(a, p - 2.0), std::max(1e-6 * hmax, 1e-300));
+      hinv[uj] = 1.0 / h;
+      S.noalias() += (hinv[uj] * P.A.col(j)) * P.A.col(j).transpose();
+      Ahg.noalias() += (hinv[uj] * g[uj]) * P.A.col(j);
+    }
+    double sdiag = 1e-300;
+    for (int q = 0; q < m; ++q) sdiag = std::max(sdiag, S(q, q));
+    for (int q = 0; q < kMaxRows; ++q) S(q, q) = q < m ? S(q, q) + 1e-14 * sdiag : 1.0;
+    const Vec6 lambda = Eigen::LDLT<Mat6>(S).solve(r + Ahg);
+    std::array<double, kMaxVars> dx{};
+    double dmax = 0.0, alpha = 1.0;
+    int block = -1;
+    for (int j = 0; j < n; ++j) {
+      const auto uj = static_cast<std::size_t>(j);
+      if (w[uj] != Free) continue;
+      dx[uj] = hinv[uj] * (P.A.col(j).dot(lambda) - g[uj]);
+      dmax = std::max(dmax, std::abs(dx[uj]));
+      if (x[uj] + dx[uj] < P.l[uj]) {
+        const double a = (P.l[uj] - x[uj]) / dx[uj];
+        if (a < alpha) { alpha = a; block = j; }
+      } else if (x[uj] + dx[uj] > P.u[uj]) {
+        const double a = (P.u[uj] - x[uj]) / dx[uj];
+        if (a < alpha) { alpha = a; block = j; }
+      }
+    }
+    // Damp the step where the objective is far from quadratic (p != 2): no variable moves by more than half
+    // its distance to zero in one step unless that reaches its bound.
+    for (int j = 0; j < n; ++j) {
+      const auto uj = static_cast<std::size_t>(j);
+      if (w[uj] == Free) x[uj] = std::clamp(x[uj] + alpha * dx[uj], P.l[uj], P.u[uj]);
+    }
+    if (block >= 0) {
+      const auto ub = static_cast<std::size_t>(block);
+      w[ub] = x[ub] <= 0.5 * (P.l[ub] + P.u[ub]) ? AtLower : AtUpper;
+      x[ub] = w[ub] == AtLower ? P.l[ub] : P.u[ub];
+      continue;
+    }
+    // Converged on the free set when the step (in activations) is at round-off and the torques are met to
+    // 100 tol N m, the dual's own stall rule (the Schur complement's conditioning limits the last digits).
+    double unscaled = 0.0;
+    for (int q = 0; q < m; ++q) {
+      double v = Pin.b(q);
+      for (int j = 0; j < n; ++j) v -= Pin.A(q, j) * x[static_cast<std::size_t>(j)] * sc[static_cast<std::size_t>(j)];
+      unscaled = std::max(unscaled, std::abs(v));
+    }
+    if (dmax > 1e-9 || (rn > rtol && unscaled > 100.0 * tol)) continue;  // not yet stationary on the free set
+    // Stationary on the free set: a working-set variable whose multiplier has the wrong sign is released
+    // (relative to the gradients: the objective itself can be ~1e-16 at p = 10).
+    double gscale = 0.0;
+    for (int j = 0; j < n; ++j)
+      if (w[static_cast<std::size_t>(j)] == Free) gscale = std::max(gscale, std::abs(g[static_cast<std::size_t>(j)]));
+    int release = -1;
+    double worst = 1e-10 * std::max(gscale, 1e-300);
+    for (int j = 0; j < n; ++j) {
+      const auto uj = static_cast<std::size_t>(j);
+      if (w[uj] == Free) continue;
+      const double a = std::abs(x[uj]), sgn = x[uj] < 0.0 ? -1.0 : 1.0;
+      const double red = p * P.c[uj] * std::pow(a, p - 1.0) * sgn - P.A.col(j).dot(lambda);
+      const double viol = w[uj] == AtLower ? -red : red;
+      if (viol > worst) { worst = viol; release = j; }
+    }
+    if (release < 0) {
+      for (int j = 0; j < n; ++j) {
+        const auto uj = static_cast<std::size_t>(j);
+        xio[uj] = std::clamp(x[uj] * sc[uj], Pin.l[uj], Pin.u[uj]);
+      }
+      (void)nfree;
+      return true;
+    }
+    w[static_cast<std::size_t>(release)] = Free;
+    // A released variable starts just inside its bound.
+    const auto ur = static_cast<std::size_t>(release);
+    x[ur] = w[ur] == AtLower ? P.l[ur] : x[ur];
+  }
+  return false;
+}
+
 bool dualSepSolver(const SepProblem& P, const ForceOptions& o, std::array<double, kMaxVars>& x, int& iterations) {
   iterations = 0;
   const DualResult d = solveDualContinuation(P, o.torque_tolerance_Nm, std::max(o.max_iterations, 200), iterations);
   x = d.x;
-  return d.converged;
+  if (d.converged) return true;
+  int more = 0;
+  const bool ok = primalActiveSet(P, o.torque_tolerance_Nm, x, more);
+  iterations += more;
+  return ok;
 }
 
 // Forces that achieve `target` (a point on the boundary of the achievable set {A F : 0 <= F <= u}) and
@@ -681,6 +824,11 @@ void solveFrameWith(const ForceProblem& fp, const ForceOptions& o, SepSolver sol
     }
     x = d.x;
     ok = d.converged;
+    if (!ok) {  // the dual stalled (large exponents): finish from its iterate in the primal
+      int more = 0;
+      ok = primalActiveSet(P, o.torque_tolerance_Nm, x, more);
+      s.iterations += more;
+    }
   } else {
     int it = 0;
     ok = solver(P, o, x, it);

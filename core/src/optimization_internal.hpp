@@ -41,6 +41,9 @@ SepProblem scaleToActivations(const SepProblem& P, std::array<double, kMaxVars>&
 // solveDual for any exponent p > 1, by continuation in p from p = 2 (adds the iterations to `total`).
 DualResult solveDualContinuation(const SepProblem& P, double tol, int iterations, int& total);
 
+// Primal active-set Newton method from a starting point x (the dual's last iterate); fills x.
+bool primalActiveSet(const SepProblem& P, double tol, std::array<double, kMaxVars>& x, int& iterations);
+
 // A solver of separable problems: fills x, returns convergence, counts iterations.
 using SepSolver = bool (*)(const SepProblem& P, const ForceOptions& o, std::array<double, kMaxVars>& x, int& iterations);
 bool dualSepSolver(const SepProblem& P, const ForceOptions& o, std::array<double, kMaxVars>& x, int& iterations);
