@@ -1,4 +1,6 @@
 // lemmm-server: command line and environment, then the HTTP server.
+#include <malloc.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -35,6 +37,10 @@ bool parseCount(const char* s, std::size_t& out, std::size_t min) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Responses (up to a few MB) and per-request frame buffers would otherwise be mmap'ed and returned to
+  // the kernel on every request, paying a page fault per 4 KiB written; keep them in the heap instead.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   lemmm::server::ServerConfig cfg;
   const unsigned hw = std::thread::hardware_concurrency();
   cfg.threads = hw > 0 ? hw : 1;

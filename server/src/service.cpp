@@ -1,5 +1,6 @@
 #include "service.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,9 +16,18 @@ ComputeResult compute(const Model& model, WorkerPool& pool, const Request& req) 
   else if (req.endpoint == Endpoint::MuscleState) last = std::max(last, Stage::MuscleState);  // its warnings
   res.frames.reserve(n);
   for (std::size_t i = 0; i < n; ++i) res.frames.emplace_back(model);
+  // Frames are dealt to the chunks in turn (0, k, 2k, ... then 1, k+1, ...) rather than in blocks: costly
+  // frames come in runs (the infeasible push-off frames of gait), and interleaving spreads them.
+  const std::size_t stride = std::max<std::size_t>(1, std::min(n, pool.threadCount() * 4));
+  std::vector<std::size_t> order;
+  order.reserve(n);
+  for (std::size_t s0 = 0; s0 < stride; ++s0)
+    for (std::size_t i = s0; i < n; i += stride) order.push_back(i);
   pool.parallelFor(n, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i)
+    for (std::size_t k = b; k < e; ++k) {
+      const std::size_t i = order[k];
       computeFrame(model, res.prepared.frames[i], last, frameTorques(req.trial, i), req.options, res.frames[i]);
+    }
   });
   // Safety net: the input limits keep every result finite; should one not be, fail loudly (500) rather
   // than return nulls.
