@@ -88,7 +88,6 @@ double SepProblem::objective(const std::array<double, kMaxVars>& x) const noexce
 namespace {
 
 using VecR = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
-using MatRR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows>;
 
 // Fixed 6-row arithmetic: rows beyond P.m are zero in A and b and stay zero in lambda and r, so every
 // vector is a fixed-size, vectorised Eigen type and nothing depends on the run-time row count.
