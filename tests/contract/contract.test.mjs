@@ -580,7 +580,7 @@ describe('transport errors', () => {
 // ------------------------------------------------------------------------------------------ known deviations
 
 // Server bugs found by this suite, now fixed; kept as regression tests.
-/** Runs fn; a failure is rethrown with its message only (a todo test's stack trace says nothing new). */
+/** Runs fn; a failure is rethrown with its message only (the raw-socket helpers' stack traces say nothing new). */
 async function known(fn) {
   try {
     await fn();
