@@ -714,13 +714,140 @@ bool primalActiveSet(const SepProblem& Pin, double tol, std::array<double, kMaxV
   return false;
 }
 
+// The optimality conditions of a separable problem at x, checked directly: torques within `torque_tol`,
+// stationarity on the variables strictly inside their bounds with least-squares multipliers, and the sign of
+// the reduced gradient at active bounds, both relative to the largest gradient, within `rel_tol`.
+bool satisfiesKkt(const SepProblem& P, const std::array<double, kMaxVars>& x, double torque_tol, double rel_tol) {
+  const int n = P.n, m = P.m;
+  for (int q = 0; q < m; ++q) {
+    double v = P.b(q);
+    for (int j = 0; j < n; ++j) v -= P.A(q, j) * x[static_cast<std::size_t>(j)];
+    if (std::abs(v) > torque_tol) return false;
+  }
+  using MatVR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxVars, kMaxRows>;
+  MatVR M(n, m);
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxVars, 1> gv(n);
+  std::array<double, kMaxVars> g{};
+  std::array<int, kMaxVars> where{};  // -1 lower, 0 free, 1 upper
+  int rows = 0;
+  double gmax = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    const double a = std::abs(x[uj]), sgn = x[uj] < 0.0 ? -1.0 : 1.0;
+    g[uj] = P.p * P.c[uj] * std::pow(a, P.p - 1.0) * sgn;
+    gmax = std::max(gmax, std::abs(g[uj]));
+    const double span = std::isfinite(P.u[uj]) && std::isfinite(P.l[uj]) ? P.u[uj] - P.l[uj] : 1.0;
+    where[uj] = std::isfinite(P.l[uj]) && x[uj] <= P.l[uj] + 1e-7 * span ? -1
+              : (std::isfinite(P.u[uj]) && x[uj] >= P.u[uj] - 1e-7 * span ? 1 : 0);
+    if (where[uj] == 0) {
+      M.row(rows) = P.A.col(j).head(m).transpose();
+      gv(rows) = g[uj];
+      ++rows;
+    }
+  }
+  if (gmax == 0.0) return true;
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1> lambda = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1>::Zero(m);
+  if (rows > 0) lambda = M.topRows(rows).completeOrthogonalDecomposition().solve(gv.head(rows));
+  for (int j = 0; j < n; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    double al = 0.0;
+    for (int q = 0; q < m; ++q) al += P.A(q, j) * lambda(q);
+    const double red = (g[uj] - al) / gmax;
+    if ((where[uj] == 0 && std::abs(red) > rel_tol) || (where[uj] < 0 && red < -rel_tol) || (where[uj] > 0 && red > rel_tol))
+      return false;
+  }
+  return true;
+}
+
+// Primal-dual log-barrier interior-point method for the separable problem (the last resort when both the
+// dual Newton method and the active-set fallback stall): minimise f(x) - mu sum log(distance to bounds)
+// subject to A x = b by Newton steps (diagonal Hessian, 6x6 Schur complement), with the fraction-to-the-
+// boundary rule, mu divided by 10 once each barrier problem is solved. Its near-optimal point seeds the
+// active-set method, which makes the solution exact. In activation units (scaleToActivations).
+bool interiorPoint(const SepProblem& Pin, double tol, std::array<double, kMaxVars>& xio, int& iterations) {
+  std::array<double, kMaxVars> sc{};
+  const SepProblem P = scaleToActivations(Pin, sc);
+  const int n = P.n, m = P.m;
+  const double p = P.p;
+  std::array<double, kMaxVars> x{};
+  for (int j = 0; j < n; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    const bool lo = std::isfinite(P.l[uj]), hi = std::isfinite(P.u[uj]);
+    x[uj] = lo && hi ? 0.5 * (P.l[uj] + P.u[uj]) : (lo ? P.l[uj] + 1.0 : (hi ? P.u[uj] - 1.0 : 0.0));
+  }
+  auto barrierGrad = [&](int j, double& g, double& h, double mu) {
+    const auto uj = static_cast<std::size_t>(j);
+    const double a = std::abs(x[uj]), sgn = x[uj] < 0.0 ? -1.0 : 1.0;
+    g = p * P.c[uj] * std::pow(a, p - 1.0) * sgn;
+    h = p * (p - 1.0) * P.c[uj] * std::pow(std::max(a, 1e-300), p - 2.0);
+    if (std::isfinite(P.l[uj])) { const double d = x[uj] - P.l[uj]; g -= mu / d; h += mu / (d * d); }
+    if (std::isfinite(P.u[uj])) { const double d = P.u[uj] - x[uj]; g += mu / d; h += mu / (d * d); }
+    h = std::max(h, 1e-300);
+  };
+  double mu = 0.1;
+  iterations = 0;
+  for (int outer = 0; outer < 40; ++outer) {
+    for (int it = 0; it < 50; ++it) {
+      ++iterations;
+      Vec6 r = P.b;
+      for (int j = 0; j < n; ++j) r.noalias() -= P.A.col(j) * x[static_cast<std::size_t>(j)];
+      std::array<double, kMaxVars> g{}, hinv{};
+      Mat6 S = Mat6::Zero();
+      Vec6 Ahg = Vec6::Zero();
+      for (int j = 0; j < n; ++j) {
+        const auto uj = static_cast<std::size_t>(j);
+        double h;
+        barrierGrad(j, g[uj], h, mu);
+        hinv[uj] = 1.0 / h;
+        S.noalias() += (hinv[uj] * P.A.col(j)) * P.A.col(j).transpose();
+        Ahg.noalias() += (hinv[uj] * g[uj]) * P.A.col(j);
+      }
+      for (int q = m; q < kMaxRows; ++q) S(q, q) = 1.0;
+      const Vec6 lambda = Eigen::LDLT<Mat6>(S).solve(r + Ahg);
+      // Step and fraction-to-the-boundary rule.
+      std::array<double, kMaxVars> dx{};
+      double alpha = 1.0, dmax = 0.0, stat = 0.0;
+      for (int j = 0; j < n; ++j) {
+        const auto uj = static_cast<std::size_t>(j);
+        dx[uj] = hinv[uj] * (P.A.col(j).dot(lambda) - g[uj]);
+        dmax = std::max(dmax, std::abs(dx[uj]));
+        stat = std::max(stat, std::abs(g[uj] - P.A.col(j).dot(lambda)));
+        if (dx[uj] < 0.0 && std::isfinite(P.l[uj])) alpha = std::min(alpha, -0.995 * (x[uj] - P.l[uj]) / dx[uj]);
+        if (dx[uj] > 0.0 && std::isfinite(P.u[uj])) alpha = std::min(alpha, 0.995 * (P.u[uj] - x[uj]) / dx[uj]);
+      }
+      for (int j = 0; j < n; ++j) x[static_cast<std::size_t>(j)] += alpha * dx[static_cast<std::size_t>(j)];
+      if (alpha == 1.0 && dmax <= 1e-10 && r.cwiseAbs().maxCoeff() <= 1e-12) break;  // barrier problem solved
+      (void)stat;
+    }
+    if (mu <= 1e-14) break;
+    mu *= 0.1;
+  }
+  // Snap muscles the barrier left within 1e-9 of a bound onto it; the active-set method finishes.
+  for (int j = 0; j < n; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    if (std::isfinite(P.l[uj]) && x[uj] - P.l[uj] < 1e-9) x[uj] = P.l[uj];
+    if (std::isfinite(P.u[uj]) && P.u[uj] - x[uj] < 1e-9) x[uj] = P.u[uj];
+    xio[uj] = x[uj] * sc[uj];
+  }
+  int more = 0;
+  bool ok = primalActiveSet(Pin, tol, xio, more);
+  iterations += more;
+  if (!ok) ok = satisfiesKkt(Pin, xio, 100.0 * tol, 1e-7);  // the barrier's own point may already be optimal
+  return ok;
+}
+
 bool dualSepSolver(const SepProblem& P, const ForceOptions& o, std::array<double, kMaxVars>& x, int& iterations) {
   iterations = 0;
   const DualResult d = solveDualContinuation(P, o.torque_tolerance_Nm, std::max(o.max_iterations, 200), iterations);
   x = d.x;
   if (d.converged) return true;
   int more = 0;
-  const bool ok = primalActiveSet(P, o.torque_tolerance_Nm, x, more);
+  std::array<double, kMaxVars> start = x;
+  bool ok = primalActiveSet(P, o.torque_tolerance_Nm, x, more);
+  if (!ok) {
+    x = start;
+    ok = interiorPoint(P, o.torque_tolerance_Nm, x, more);
+  }
   iterations += more;
   return ok;
 }
@@ -825,7 +952,12 @@ void solveFrameWith(const ForceProblem& fp, const ForceOptions& o, SepSolver sol
     ok = d.converged;
     if (!ok) {  // the dual stalled (large exponents): finish from its iterate in the primal
       int more = 0;
+      const std::array<double, kMaxVars> start = x;
       ok = primalActiveSet(P, o.torque_tolerance_Nm, x, more);
+      if (!ok) {  // and if that cycles, from an interior point
+        x = start;
+        ok = interiorPoint(P, o.torque_tolerance_Nm, x, more);
+      }
       s.iterations += more;
     }
   } else {

@@ -44,6 +44,9 @@ DualResult solveDualContinuation(const SepProblem& P, double tol, int iterations
 // Primal active-set Newton method from a starting point x (the dual's last iterate); fills x.
 bool primalActiveSet(const SepProblem& P, double tol, std::array<double, kMaxVars>& x, int& iterations);
 
+// Interior-point method (then the active-set method from its point); fills x.
+bool interiorPoint(const SepProblem& P, double tol, std::array<double, kMaxVars>& x, int& iterations);
+
 // A solver of separable problems: fills x, returns convergence, counts iterations.
 using SepSolver = bool (*)(const SepProblem& P, const ForceOptions& o, std::array<double, kMaxVars>& x, int& iterations);
 bool dualSepSolver(const SepProblem& P, const ForceOptions& o, std::array<double, kMaxVars>& x, int& iterations);

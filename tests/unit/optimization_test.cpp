@@ -241,8 +241,8 @@ INSTANTIATE_TEST_SUITE_P(Criteria, OtherCriteria,
                                            Criterion{CriterionType::MinMax, 2.0}));
 
 // Large exponents (docs/optimization.md, "Limits"): the forces grow like s^(1/(p-1)) in the dual, so the
-// dual Newton method can stall on some frames for p above about 3, and the primal active-set fallback does
-// not always recover (5 frames at p = 10). Such frames must say so
+// dual Newton method can stall on some frames for p above about 3, and the primal fallbacks do not always
+// recover (1 frame at p = 10). Such frames must say so
 // (iteration_limit, with their residuals); the frames it reports optimal must be optimal.
 TEST(StaticOptimization, LargeExponentsAreSolvedOrSayTheyAreNot) {
   ForceOptions o;
@@ -263,7 +263,7 @@ TEST(StaticOptimization, LargeExponentsAreSolvedOrSayTheyAreNot) {
       EXPECT_TRUE(s.status == FrameStatus::IterationLimit || s.status == FrameStatus::Infeasible) << i;
     }
   }
-  EXPECT_GE(optimal, 58);  // measured: 59 of the 64 feasible frames at p = 10 (all 64 for p <= 6)
+  EXPECT_GE(optimal, 62);  // measured: 63 of the 64 feasible frames at p = 10
 }
 
 TEST(StaticOptimization, UnconstrainedFramesNeedNoForce) {
