@@ -4,10 +4,7 @@
 // --benchmark_report_aggregates_only=true (docs/performance.md).
 #include <benchmark/benchmark.h>
 
-#include <fstream>
-#include <nlohmann/json.hpp>
-#include <sstream>
-
+#include "bundled_trial.hpp"
 #include "lemmm/pipeline.hpp"
 
 namespace lemmm {
@@ -18,19 +15,7 @@ struct Fixture {
   Trial trial;
   PreparedTrial prepared;
   std::vector<FrameTorques> torques;
-  Fixture() {
-    std::ifstream in(defaultDataDir() + "/trials/winter_gait.json");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const auto j = nlohmann::json::parse(ss.str());
-    trial.time_s = j["time"].get<std::vector<double>>();
-    trial.foot_angles = FootAngles::Film;
-    for (int c = 0; c < kNumCoords; ++c) {
-      const std::string id(kCoordIds[static_cast<std::size_t>(c)]);
-      trial.coordinates_rad[static_cast<std::size_t>(c)] = j["coordinates"][id].get<std::vector<double>>();
-      trial.speeds_rad_s[static_cast<std::size_t>(c)] = j["speeds"][id].get<std::vector<double>>();
-      if (c < kNumTorqueCoords) trial.torques_Nm[static_cast<std::size_t>(c)] = j["torques"][id].get<std::vector<double>>();
-    }
+  Fixture() : trial(test::bundledTrial()) {
     prepared = prepareTrial(*model, trial);
     for (std::size_t i = 0; i < prepared.frames.size(); ++i) torques.push_back(frameTorques(trial, i));
   }

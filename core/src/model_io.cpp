@@ -1,4 +1,5 @@
 // Loading and validating the model file (docs/model-format.md). Every rejection names the field.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -268,12 +269,6 @@ std::vector<int> jointCoordinates(Body b) {
   return {};
 }
 
-bool Muscle::hasConditionalPoints() const noexcept {
-  for (const auto& p : path)
-    if (p.active) return true;
-  return false;
-}
-
 std::optional<int> Model::muscleIndex(std::string_view id) const noexcept {
   for (std::size_t i = 0; i < muscles.size(); ++i)
     if (muscles[i].id == id) return static_cast<int>(i);
@@ -349,6 +344,8 @@ std::shared_ptr<const Model> parseModel(std::string_view json_text, std::string 
                                                 "x_norm_fiber_length", "y_norm_force", 3);
     m->curves.force_velocity = splineFrom(need(c, p, "force_velocity"), child(p, "force_velocity"),
                                           "x_norm_shortening_velocity", "y_norm_force", 3);
+    const auto& fv = m->curves.force_velocity.values();
+    m->curves.force_velocity_max = *std::max_element(fv.begin(), fv.end());
     m->curves.tendon_force_strain = splineFrom(need(c, p, "tendon_force_strain"), child(p, "tendon_force_strain"),
                                                "x_strain", "y_norm_force", 3);
   }

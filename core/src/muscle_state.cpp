@@ -28,9 +28,7 @@ CurveEval evalPassiveForceLength(const Model& m, double l) noexcept {
 }
 
 double evalForceVelocity(const Model& m, double v) noexcept {
-  const auto& ys = m.curves.force_velocity.values();
-  const double ymax = *std::max_element(ys.begin(), ys.end());
-  return std::clamp(m.curves.force_velocity.value(v), 0.0, ymax);
+  return std::clamp(m.curves.force_velocity.value(v), 0.0, m.curves.force_velocity_max);
 }
 
 namespace {
@@ -70,10 +68,6 @@ Eval evalEquilibrium(const Model& m, const Normalized& n, double l) noexcept {
 }
 
 }  // namespace
-
-double equilibriumResidual(const Model& m, const MuscleParameters& p, double mt_length_m, double l) noexcept {
-  return evalEquilibrium(m, normalize(m, p, mt_length_m), l).g;
-}
 
 double optimalMtLength(const Model& m, const MuscleParameters& p) noexcept {
   const Normalized n = normalize(m, p, 0.0);

@@ -79,12 +79,6 @@ double SepProblem::cost(int i, double x) const noexcept {
   return c[static_cast<std::size_t>(i)] * (p == 2.0 ? ax * ax : std::pow(ax, p));
 }
 
-double SepProblem::objective(const std::array<double, kMaxVars>& x) const noexcept {
-  double f = 0.0;
-  for (int i = 0; i < n; ++i) f += cost(i, x[static_cast<std::size_t>(i)]);
-  return f;
-}
-
 namespace {
 
 using VecR = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
@@ -316,7 +310,6 @@ BvlsResult boundedLeastSquares(const ForceProblem& p, const std::array<double, k
 namespace {
 
 using detail::SepProblem;
-using VecR = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
 
 void scatter(const SepProblem& P, const std::array<int, kMaxVars>& var, const std::array<double, kMaxVars>& x,
              ForceSolution& s) {

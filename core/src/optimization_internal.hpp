@@ -18,7 +18,6 @@ struct SepProblem {
   // argmin over l <= x <= u of c|x|^p - s x, and its derivative d x / d s (0 at an active bound).
   void minimizer(int i, double s, double& x, double& dxds) const noexcept;
   [[nodiscard]] double cost(int i, double x) const noexcept;
-  [[nodiscard]] double objective(const std::array<double, kMaxVars>& x) const noexcept;
 };
 
 struct DualResult {

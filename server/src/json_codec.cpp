@@ -512,7 +512,7 @@ Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view bo
 // -------------------------------------------------------------------------------------------------
 namespace {
 
-constexpr std::array<const char*, 6> kMomentVectorKeys = {"hip_x", "hip_y", "hip_z", "knee_z", "ankle_z", "subtalar_x"};
+constexpr std::array<const char*, 3> kHipMomentKeys = {"hip_x", "hip_y", "hip_z"};
 
 // Responses are large (the bundled trial's /muscle-state answer holds ~40 000 numbers), so they are written
 // straight into a string with the shortest round-trip formatting of each double (std::to_chars), instead of
@@ -690,7 +690,7 @@ std::string encodeResponse(const Model& model, const Request& req, const Compute
           w.beginObject();
           if (mu.has_moment_vector[0])
             for (int k = 0; k < 3; ++k) {
-              w.key(kMomentVectorKeys[static_cast<std::size_t>(k)]);
+              w.key(kHipMomentKeys[static_cast<std::size_t>(k)]);
               w.series(n, [&](std::size_t i) { return mv(i).hip_m[k]; });
             }
           if (mu.has_moment_vector[1]) { w.key("knee_z"); w.series(n, [&](std::size_t i) { return mv(i).knee_m.z(); }); }

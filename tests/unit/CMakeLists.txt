@@ -4,6 +4,7 @@ function(lemmm_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main lemmm_warnings)
   target_compile_definitions(${name} PRIVATE LEMMM_DATA_DIR="${LEMMM_DATA_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABEL}")
 endfunction()
 

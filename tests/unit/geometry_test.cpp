@@ -71,9 +71,8 @@ TEST(Geometry, ShorteningVelocityMatchesLengthChangesAlongTheResampledTrial) {
   GeometryData g(m), gp(m), gm(m);
   const double dt = 2e-6;
   int compared = 0;
-  for (double t = traj.begin() + dt; t < traj.end() - dt; t += 0.0013) {
-    const FrameCoordinates f = traj.at(t), fp = traj.at(t + dt), fm = traj.at(t - dt);
-    if (test::wrapSwitchBetween(m, fm.q_rad[kKneeAngle], fp.q_rad[kKneeAngle])) continue;
+  test::forEachResampledSample(m, traj, 0.0013, dt, [&](double t, const FrameCoordinates& f, const FrameCoordinates& fp,
+                                                      const FrameCoordinates& fm) {
     computeGeometry(m, f, g);
     computeGeometry(m, fp, gp);
     computeGeometry(m, fm, gm);
@@ -84,7 +83,7 @@ TEST(Geometry, ShorteningVelocityMatchesLengthChangesAlongTheResampledTrial) {
       EXPECT_NEAR(g.muscles[i].mt_shortening_velocity_m_s, fd, 1e-8) << m.muscles[i].id << " t=" << t;
       ++compared;
     }
-  }
+  });
   EXPECT_GT(compared, 43 * 600);
 }
 

@@ -131,9 +131,8 @@ TEST(FiberVelocity, MatchesTheRateOfFiberLengthAlongTheResampledTrial) {
   const double dt = 1e-5;
   int compared = 0;
   double worstRel = 0.0;
-  for (double t = traj.begin() + dt; t < traj.end() - dt; t += 0.0029) {
-    const FrameCoordinates f = traj.at(t), fp = traj.at(t + dt), fm = traj.at(t - dt);
-    if (test::wrapSwitchBetween(m, fm.q_rad[kKneeAngle], fp.q_rad[kKneeAngle])) continue;
+  test::forEachResampledSample(m, traj, 0.0029, dt, [&](double t, const FrameCoordinates& f, const FrameCoordinates& fp,
+                                                      const FrameCoordinates& fm) {
     computeGeometry(m, f, g);
     computeGeometry(m, fp, gp);
     computeGeometry(m, fm, gm);
@@ -157,7 +156,7 @@ TEST(FiberVelocity, MatchesTheRateOfFiberLengthAlongTheResampledTrial) {
       if (std::abs(fd) > 1e-3) worstRel = std::max(worstRel, err / std::abs(fd));
       ++compared;
     }
-  }
+  });
   EXPECT_GT(compared, 43 * 200);
   std::printf("fiber velocity vs finite difference: %d comparisons, worst relative error %.2e\n", compared, worstRel);
 }

@@ -10,6 +10,7 @@
 #include "lemmm/kinematics.hpp"
 #include "lemmm/model.hpp"
 #include "lemmm/trial.hpp"
+#include "bundled_trial.hpp"
 
 namespace lemmm::test {
 
@@ -18,31 +19,6 @@ inline const Model& bundledModel() {
   return *m;
 }
 
-inline std::string bundledTrialPath() { return defaultDataDir() + "/trials/winter_gait.json"; }
-
-inline nlohmann::json bundledTrialJson() {
-  std::ifstream in(bundledTrialPath());
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return nlohmann::json::parse(ss.str());
-}
-
-// The bundled trial as core types (the file is a request body in radians with film foot angles; the
-// server's decoder is tested separately against the same file).
-inline Trial bundledTrial() {
-  const nlohmann::json j = bundledTrialJson();
-  Trial t;
-  t.time_s = j.at("time").get<std::vector<double>>();
-  t.foot_angles = j.at("foot_angles") == "film" ? FootAngles::Film : FootAngles::Joint;
-  for (int c = 0; c < kNumCoords; ++c) {
-    const std::string id(kCoordIds[static_cast<std::size_t>(c)]);
-    if (j["coordinates"].contains(id)) t.coordinates_rad[static_cast<std::size_t>(c)] = j["coordinates"][id].get<std::vector<double>>();
-    if (j["speeds"].contains(id)) t.speeds_rad_s[static_cast<std::size_t>(c)] = j["speeds"][id].get<std::vector<double>>();
-    if (c < kNumTorqueCoords && j["torques"].contains(id))
-      t.torques_Nm[static_cast<std::size_t>(c)] = j["torques"][id].get<std::vector<double>>();
-  }
-  return t;
-}
 
 // A smooth trajectory through the bundled trial: natural cubic splines through each joint-convention
 // coordinate (film angles converted first), with their analytic derivatives as speeds, so that finite
@@ -75,6 +51,21 @@ class ResampledTrial {
   std::vector<double> time_;
   std::array<NaturalCubicSpline, kNumCoords> splines_;
 };
+
+// True when some wrap point of the model switches between knee angles a and b.
+inline bool wrapSwitchBetween(const Model& m, double a, double b);
+
+// Visits samples t = begin + dt, begin + dt + step, ... of the resampled trial with the frames at t - dt,
+// t and t + dt, skipping those where a wrap point switches in between (central differences across a
+// switch measure the jump, not the rate).
+template <class F>
+void forEachResampledSample(const Model& m, const ResampledTrial& traj, double step, double dt, F&& visit) {
+  for (double t = traj.begin() + dt; t < traj.end() - dt; t += step) {
+    const FrameCoordinates f = traj.at(t), fp = traj.at(t + dt), fm = traj.at(t - dt);
+    if (wrapSwitchBetween(m, fm.q_rad[kKneeAngle], fp.q_rad[kKneeAngle])) continue;
+    visit(t, f, fp, fm);
+  }
+}
 
 // True when some wrap point of the model switches between knee angles a and b.
 inline bool wrapSwitchBetween(const Model& m, double a, double b) {

@@ -82,7 +82,6 @@ struct Muscle {
   // Derived at load time from the path's bodies:
   std::array<bool, kNumCoords> crosses{};                // coordinates whose joint some segment spans
   std::array<bool, kNumMomentJoints> has_moment_vector{}; // hip, knee, ankle crossed
-  [[nodiscard]] bool hasConditionalPoints() const noexcept;
 };
 
 struct MusculotendonConstants {
@@ -97,6 +96,7 @@ struct Curves {
   NaturalCubicSpline active_force_length;   // x: L~M, y: F~ (active, full activation)
   NaturalCubicSpline passive_force_length;  // x: L~M, y: F~ (passive)
   NaturalCubicSpline force_velocity;        // x: V^M / V^max (shortening > 0), y: F~dyn / F~M
+  double force_velocity_max = 1.0;          // largest control value (the eccentric limit, 1.8), set at load
   NaturalCubicSpline tendon_force_strain;   // tabulated in the thesis, unused by its linear tendon
 };
 

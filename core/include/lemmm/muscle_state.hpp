@@ -38,9 +38,6 @@ struct MuscleState {
 
 inline constexpr double kEquilibriumTolerance = 1e-9;  // normalized force (units of F_o^M)
 
-// Equilibrium residual g(l) = F~M(l) cos(alpha(l)) - k~T (L~MT - l cos(alpha(l)) - L~s), Eq. 4.30 minus Eq. 4.35.
-double equilibriumResidual(const Model& m, const MuscleParameters& p, double mt_length_m, double fiber_length_norm) noexcept;
-
 void computeMuscleState(const Model& m, const MuscleParameters& p, double mt_length_m, double mt_shortening_velocity_m_s,
                         MuscleState& out) noexcept;
 
