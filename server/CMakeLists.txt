@@ -1,5 +1,5 @@
 # lemmm_service: everything of the server but the HTTP layer (unit-testable without sockets).
-add_library(lemmm_service src/worker_pool.cpp src/json_codec.cpp src/service.cpp)
+add_library(lemmm_service src/worker_pool.cpp src/json_codec.cpp src/service.cpp src/metrics.cpp src/request_log.cpp)
 target_include_directories(lemmm_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(lemmm_service PUBLIC lemmm_core Threads::Threads PRIVATE lemmm_warnings nlohmann_json::nlohmann_json)
 

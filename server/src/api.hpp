@@ -1,6 +1,8 @@
 #pragma once
 // Native types of the HTTP API (DESIGN section 6). Requests become these as early as possible; only
 // json_codec.cpp speaks JSON and only http_server.cpp speaks HTTP.
+#include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -55,10 +57,49 @@ struct Request {
   bool options_given = false;
 };
 
-// The computed frames of a request.
+// Limits a request is held to (ServerConfig sets them; docs/api.md lists the defaults).
+struct RequestLimits {
+  std::size_t max_frames = 100000;
+};
+
+// One per-muscle series of a response: `quantity` of `muscle`, and for moment arms the coordinate
+// (component = coordinate index) or for moment vectors the key (component = index into kMomentVectorKeys).
+struct SeriesSlot {
+  std::size_t muscle = 0;
+  Quantity quantity = Quantity::MtLength;
+  int component = 0;
+};
+inline constexpr std::array<const char*, 5> kMomentVectorKeys = {"hip_x", "hip_y", "hip_z", "knee_z", "ankle_z"};
+inline constexpr const char* kSubtalarMomentKey = "subtalar_x";  // component 5
+
+// Per-frame, per-muscle warning flags of the muscle-state stage.
+enum MuscleFlag : std::uint8_t {
+  kFlagStrain = 1, kFlagVelocity = 2, kFlagUnconverged = 4, kFlagOverstretched = 8,
+};
+
+// The /forces summary of one frame.
+struct FrameSummary {
+  FrameStatus status = FrameStatus::Optimal;
+  double objective = 0.0;
+  int iterations = 0;
+  double max_activation = 0.0;
+  std::array<double, kNumTorqueCoords> residual_Nm{};
+  std::array<double, kNumTorqueCoords> reserve_torque_Nm{};
+};
+
+// The computed frames of a request, kept compactly: only the series the response carries, so that memory
+// grows with frames x requested series (8 bytes each), not with everything a frame computes.
 struct ComputeResult {
+  std::size_t frames = 0;
   PreparedTrial prepared;
-  std::vector<FrameOutput> frames;
+  std::vector<double> patella_rad, patella_rad_s;
+  std::vector<SeriesSlot> slots;        // in response order
+  std::vector<double> values;           // slot-major: values[s * frames + i]
+  std::vector<std::uint8_t> flags;      // muscle-major MuscleFlag bits (not for /geometry)
+  std::vector<FrameSummary> summary;    // /forces only
+  int rows = 0;                         // constrained coordinates of /forces (the same for every frame)
+  std::array<int, kNumTorqueCoords> row_coord{};
+  [[nodiscard]] const double* series(std::size_t slot) const noexcept { return values.data() + slot * frames; }
 };
 
 }  // namespace lemmm::server

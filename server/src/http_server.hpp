@@ -1,22 +1,36 @@
 #pragma once
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "lemmm/model.hpp"
 
 namespace lemmm::server {
 
+// Every limit of the server, with its default (docs/api.md "Limits"; lemmm-server --help).
 struct ServerConfig {
   std::string host = "0.0.0.0";
   int port = 8080;
-  std::size_t threads = 1;              // worker pool size
-  std::size_t queue_capacity = 4096;    // pending frame chunks
-  std::size_t connection_threads = 32;  // HTTP connections served at once
-  std::size_t max_body_bytes = 16u << 20;
+  std::size_t threads = 1;                  // worker pool size
+  std::size_t queue_capacity = 4096;        // frame chunks waiting; beyond it requests get 503 + Retry-After
+  std::size_t connection_threads = 128;     // HTTP connections served at once (more wait to be accepted)
+  std::size_t max_body_bytes = 64u << 20;   // request body limit (413 above it)
+  std::size_t max_frames = 100000;          // frames per request (413 above it)
+  double request_timeout_s = 120.0;         // body read + queueing + computing (408 / 503 when exceeded)
+  int read_timeout_s = 5;                   // idle time allowed between two reads of a request
+  std::size_t keep_alive_requests = 100;    // requests per kept-alive connection
+  int keep_alive_timeout_s = 5;             // idle time before a kept-alive connection is closed
+  double drain_timeout_s = 30.0;            // after SIGTERM: time allowed for in-flight requests
+  std::string auth_token;                   // non-empty: every route but /healthz needs "Bearer <token>"
+  std::vector<std::string> cors_origins;    // origins allowed to call the API from a browser ("*": any)
+  bool log_requests = true;                 // one JSON line per request on stderr
   std::string model_path;
 };
 
-// Serves until the process is stopped. Returns non-zero if the port cannot be bound.
+// Serves until SIGTERM or SIGINT, then drains: the listening socket is closed at once, requests in flight
+// complete, and the call returns 0 once every connection is done (1 if the port cannot be bound). If
+// the drain exceeds cfg.drain_timeout_s the process exits with status 1, saying how many requests were
+// abandoned.
 int runServer(const ServerConfig& cfg, const Model& model, const std::string& openapi_yaml);
 
 }  // namespace lemmm::server

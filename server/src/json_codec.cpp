@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <unordered_set>
 
 namespace lemmm::server {
 
@@ -289,10 +290,98 @@ class PointerTracker : public nlohmann::json_sax<json> {
 
 }  // namespace
 
-Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view body) {
+namespace {
+
+constexpr int kMaxDepth = 32;  // a trial nests 4 deep; deeper bodies are refused before they cost anything
+struct TooDeep {};
+
+// Finds, in a body the fast parse refused for nesting or duplicate keys, the pointer to blame.
+class StructureTracker : public nlohmann::json_sax<json> {
+ public:
+  std::string tooDeepAt;
+  std::vector<std::string> duplicates;
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool key(string_t& k) override {
+    Frame& f = stack_.back();
+    f.key = k;
+    if (!f.keys.insert(k).second && duplicates.size() < kMaxReportedErrors) duplicates.push_back(pointer());
+    return true;
+  }
+  bool end_object() override { stack_.pop_back(); return true; }
+  bool end_array() override { stack_.pop_back(); return true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t count = 0;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  bool value() {
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().count;
+    return true;
+  }
+  bool open(bool array) {
+    value();
+    if (stack_.size() >= static_cast<std::size_t>(kMaxDepth)) {
+      tooDeepAt = pointer();
+      return false;
+    }
+    stack_.push_back({array, 0, {}, {}});
+    return true;
+  }
+  [[nodiscard]] std::string pointer() const {
+    std::string p;
+    for (const auto& f : stack_) {
+      p.push_back('/');
+      p.append(f.array ? std::to_string(f.count - 1) : escapePointerToken(f.key));
+    }
+    return p;
+  }
+  std::vector<Frame> stack_;
+};
+
+}  // namespace
+
+Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view body, const RequestLimits& limits) {
   json doc;
+  // Duplicate keys would silently lose a value (nlohmann keeps the last): they are refused (422), found
+  // cheaply during the one parse; deep nesting is refused (400) before it can cost stack or time.
+  bool duplicateKey = false;
+  std::vector<std::unordered_set<std::string>> objectKeys;
+  const json::parser_callback_t guard = [&](int depth, json::parse_event_t ev, json& parsed) {
+    switch (ev) {
+      case json::parse_event_t::object_start:
+        if (depth >= kMaxDepth) throw TooDeep{};
+        objectKeys.emplace_back();
+        break;
+      case json::parse_event_t::array_start:
+        if (depth >= kMaxDepth) throw TooDeep{};
+        break;
+      case json::parse_event_t::key:
+        if (!objectKeys.back().insert(parsed.get_ref<const std::string&>()).second) duplicateKey = true;
+        break;
+      case json::parse_event_t::object_end:
+        objectKeys.pop_back();
+        break;
+      default: break;
+    }
+    return true;
+  };
+  bool tooDeep = false;
   try {
-    doc = json::parse(body.begin(), body.end());
+    doc = json::parse(body.begin(), body.end(), guard);
+  } catch (const TooDeep&) {
+    tooDeep = true;
   } catch (const json::exception& e) {
     // Find where and why: overflowing numbers (well-formed JSON but values no double can hold: a 422 like
     // any non-finite value) are replaced by 0 one by one, until the body parses (422, listing each) or a
@@ -320,6 +409,34 @@ Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view bo
     p.title = "The trial is not valid";
     p.detail = std::to_string(overflows.size()) + " number(s) in the body beyond the range of double precision";
     p.errors = std::move(overflows);
+    throw RequestError(std::move(p));
+  }
+  if (tooDeep || duplicateKey) {
+    StructureTracker t;
+    json::sax_parse(body.begin(), body.end(), &t);
+    Problem p;
+    if (tooDeep) {
+      p.status = 400;
+      p.title = "JSON nested too deeply";
+      p.detail = "The request body nests arrays or objects more than " + std::to_string(kMaxDepth) +
+                 " deep; a trial nests at most 4 deep.";
+      p.errors.push_back({t.tooDeepAt, "nesting deeper than " + std::to_string(kMaxDepth) + " levels starts here"});
+    } else {
+      p.status = 422;
+      p.title = "The trial is not valid";
+      p.detail = "The request body repeats a key in an object; which value was meant is ambiguous (RFC 8259 section 4).";
+      for (const auto& d : t.duplicates) p.errors.push_back({d, "duplicate key: this key appears earlier in the same object"});
+    }
+    throw RequestError(std::move(p));
+  }
+  if (const auto t = doc.is_object() ? doc.find("time") : doc.end(); doc.is_object() && t != doc.end() && t->is_array() &&
+                                                                     t->size() > limits.max_frames) {
+    Problem p;
+    p.status = 413;
+    p.title = "Too many frames";
+    p.detail = "The trial has " + std::to_string(t->size()) + " frames; this server computes at most " +
+               std::to_string(limits.max_frames) + " per request (--max-frames). Split the trial into shorter pieces.";
+    p.errors.push_back({"/time", "has " + std::to_string(t->size()) + " frames, above the limit of " + std::to_string(limits.max_frames)});
     throw RequestError(std::move(p));
   }
   Errors err;
@@ -474,7 +591,12 @@ Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view bo
         if (v.is_string())
           for (int q = 0; q < kNumQuantities; ++q)
             if (kQuantityNames[static_cast<std::size_t>(q)] == v.get<std::string>()) found = q;
-        if (found < 0) { err.add(ptr, "unknown quantity " + v.dump()); continue; }
+        if (found < 0) {
+          std::string shown = v.dump(-1, ' ', false, json::error_handler_t::replace);
+          if (shown.size() > 64) shown = shown.substr(0, 60) + " ...";
+          err.add(ptr, "unknown quantity " + shown);
+          continue;
+        }
         if (quantityStage(static_cast<Quantity>(found)) > stage) {
           err.add(ptr, "\"" + std::string(kQuantityNames[static_cast<std::size_t>(found)]) + "\" is not computed by " +
                            std::string(endpointPath(endpoint)));
@@ -512,18 +634,17 @@ Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view bo
 // -------------------------------------------------------------------------------------------------
 namespace {
 
-constexpr std::array<const char*, 3> kHipMomentKeys = {"hip_x", "hip_y", "hip_z"};
-
-// Responses are large (the bundled trial's /muscle-state answer holds ~40 000 numbers), so they are written
-// straight into a string with the shortest round-trip formatting of each double (std::to_chars), instead of
-// building a JSON document first.
+// Responses are large (the bundled trial's /muscle-state answer holds ~40 000 numbers; a 100 000-frame
+// trial's tens of MB), so they are written straight into a buffer with the shortest round-trip formatting
+// of each double (std::to_chars), handed to the sink whenever it holds kFlushBytes, never built whole.
 class JsonWriter {
  public:
-  explicit JsonWriter(std::size_t reserve) { out_.reserve(reserve); }
+  static constexpr std::size_t kFlushBytes = 64 * 1024;
+  explicit JsonWriter(const ResponseSink& sink) : sink_(sink) { out_.reserve(kFlushBytes + 4096); }
   void beginObject() { sep(); out_ += '{'; first_ = true; }
-  void endObject() { out_ += '}'; first_ = false; }
+  void endObject() { out_ += '}'; first_ = false; maybeFlush(); }
   void beginArray() { sep(); out_ += '['; first_ = true; }
-  void endArray() { out_ += ']'; first_ = false; }
+  void endArray() { out_ += ']'; first_ = false; maybeFlush(); }
   void key(std::string_view k) {
     sep();
     writeString(k);
@@ -545,13 +666,23 @@ class JsonWriter {
   template <class F>
   void series(std::size_t n, F&& f) {
     beginArray();
-    for (std::size_t i = 0; i < n; ++i) value(f(i));
+    for (std::size_t i = 0; i < n; ++i) {
+      value(f(i));
+      if (out_.size() >= kFlushBytes) flush();
+    }
     endArray();
   }
-  void raw(std::string_view json) { sep(); out_ += json; }
-  std::string take() { return std::move(out_); }
+  void finish() { flush(); }
 
  private:
+  void maybeFlush() {
+    if (out_.size() >= kFlushBytes) flush();
+  }
+  void flush() {
+    if (out_.empty()) return;
+    if (!sink_(std::string_view(out_))) throw ResponseAborted();
+    out_.clear();
+  }
   void sep() {
     if (!first_) out_ += ',';
     first_ = false;
@@ -577,6 +708,7 @@ class JsonWriter {
     }
     out_ += '"';
   }
+  const ResponseSink& sink_;
   std::string out_;
   bool first_ = true;
 };
@@ -590,10 +722,9 @@ struct Warning {
 
 }  // namespace
 
-std::string encodeResponse(const Model& model, const Request& req, const ComputeResult& res) {
-  const std::size_t n = res.frames.size();
-  const auto& frames = res.frames;
-  JsonWriter w(64 + n * model.muscles.size() * req.outputs.size() * 24);
+void writeResponse(const Model& model, const Request& req, const ComputeResult& res, const ResponseSink& sink) {
+  const std::size_t n = res.frames;
+  JsonWriter w(sink);
   std::vector<Warning> warnings;
   w.beginObject();
   w.key("endpoint");
@@ -634,7 +765,7 @@ std::string encodeResponse(const Model& model, const Request& req, const Compute
     w.series(n, [&](std::size_t i) { return res.prepared.frames[i].q_rad[uc]; });
   }
   w.key("patella_angle");
-  w.series(n, [&](std::size_t i) { return frames[i].geometry.kin.theta5_rad; });
+  w.series(n, [&](std::size_t i) { return res.patella_rad[i]; });
   w.endObject();
   w.key("speeds");
   w.beginObject();
@@ -644,7 +775,7 @@ std::string encodeResponse(const Model& model, const Request& req, const Compute
     w.series(n, [&](std::size_t i) { return res.prepared.frames[i].qdot_rad_s[uc]; });
   }
   w.key("patella_angle");
-  w.series(n, [&](std::size_t i) { return frames[i].geometry.kin.theta5_dot_rad_s; });
+  w.series(n, [&](std::size_t i) { return res.patella_rad_s[i]; });
   w.endObject();
   if (res.prepared.anySpeedDerived()) {
     std::size_t count = 0;
@@ -667,75 +798,47 @@ std::string encodeResponse(const Model& model, const Request& req, const Compute
 
   w.key("muscles");
   w.beginObject();
+  std::size_t slot = 0;
+  const std::size_t nslots = res.slots.size();
   for (std::size_t m = 0; m < model.muscles.size(); ++m) {
     const Muscle& mu = model.muscles[m];
     w.key(mu.id);
     w.beginObject();
     for (Quantity q : req.outputs) {
       w.key(quantityName(q));
-      switch (q) {
-        case Quantity::MtLength: w.series(n, [&](std::size_t i) { return frames[i].geometry.muscles[m].mt_length_m; }); break;
-        case Quantity::MtShorteningVelocity: w.series(n, [&](std::size_t i) { return frames[i].geometry.muscles[m].mt_shortening_velocity_m_s; }); break;
-        case Quantity::MomentArms:
-          w.beginObject();
-          for (int c = 0; c < kNumCoords; ++c)
-            if (mu.crosses[static_cast<std::size_t>(c)]) {
-              w.key(kCoordIds[static_cast<std::size_t>(c)]);
-              w.series(n, [&](std::size_t i) { return frames[i].geometry.muscles[m].moment_arm_m[static_cast<std::size_t>(c)]; });
-            }
-          w.endObject();
-          break;
-        case Quantity::MomentVectors: {
-          auto mv = [&](std::size_t i) -> const MomentVectors& { return frames[i].geometry.muscles[m].moment_vectors; };
-          w.beginObject();
-          if (mu.has_moment_vector[0])
-            for (int k = 0; k < 3; ++k) {
-              w.key(kHipMomentKeys[static_cast<std::size_t>(k)]);
-              w.series(n, [&](std::size_t i) { return mv(i).hip_m[k]; });
-            }
-          if (mu.has_moment_vector[1]) { w.key("knee_z"); w.series(n, [&](std::size_t i) { return mv(i).knee_m.z(); }); }
-          if (mu.has_moment_vector[2]) {
-            w.key("ankle_z");
-            w.series(n, [&](std::size_t i) { return mv(i).ankle_m.z(); });
-            w.key("subtalar_x");
-            w.series(n, [&](std::size_t i) { return mv(i).ankle_m.x(); });
-          }
-          w.endObject();
-          break;
+      if (q == Quantity::MomentArms || q == Quantity::MomentVectors) {
+        w.beginObject();
+        for (; slot < nslots && res.slots[slot].muscle == m && res.slots[slot].quantity == q; ++slot) {
+          const int c = res.slots[slot].component;
+          const auto uc = static_cast<std::size_t>(c);
+          w.key(q == Quantity::MomentArms ? kCoordIds[uc] : (c < 5 ? kMomentVectorKeys[uc] : kSubtalarMomentKey));
+          const double* v = res.series(slot);
+          w.series(n, [v](std::size_t i) { return v[i]; });
         }
-        case Quantity::FiberLength: w.series(n, [&](std::size_t i) { return frames[i].states[m].fiber_length_m; }); break;
-        case Quantity::TendonLength: w.series(n, [&](std::size_t i) { return frames[i].states[m].tendon_length_m; }); break;
-        case Quantity::TendonStrain: w.series(n, [&](std::size_t i) { return frames[i].states[m].tendon_strain; }); break;
-        case Quantity::PennationAngle: w.series(n, [&](std::size_t i) { return frames[i].states[m].pennation_angle_rad; }); break;
-        case Quantity::FiberShorteningVelocity: w.series(n, [&](std::size_t i) { return frames[i].states[m].fiber_shortening_velocity_m_s; }); break;
-        case Quantity::StaticForce: w.series(n, [&](std::size_t i) { return frames[i].states[m].static_force_N; }); break;
-        case Quantity::TendonForce: w.series(n, [&](std::size_t i) { return frames[i].states[m].tendon_force_N; }); break;
-        case Quantity::DynamicForce: w.series(n, [&](std::size_t i) { return frames[i].states[m].dynamic_force_N; }); break;
-        case Quantity::State: w.series(n, [&](std::size_t i) { return toString(frames[i].states[m].state); }); break;
-        case Quantity::Force: w.series(n, [&](std::size_t i) { return frames[i].forces.force_N[m]; }); break;
-        case Quantity::Activation:
-          w.series(n, [&](std::size_t i) {
-            const double d = frames[i].problem.upper_N[m];
-            return d > 0.0 ? frames[i].forces.force_N[m] / d : 0.0;
-          });
-          break;
+        w.endObject();
+      } else if (q == Quantity::State) {
+        const double* v = res.series(slot++);
+        w.series(n, [v](std::size_t i) { return toString(static_cast<FiberState>(static_cast<int>(v[i]))); });
+      } else {
+        const double* v = res.series(slot++);
+        w.series(n, [v](std::size_t i) { return v[i]; });
       }
     }
     w.endObject();
     // Warnings of the muscle-state stage, per muscle with the frames concerned.
-    if (req.endpoint != Endpoint::Geometry) {
+    if (req.endpoint != Endpoint::Geometry && !res.flags.empty()) {
       Warning strain{"tendon_strain_high", "tendon strain at or above " +
                                                std::to_string(static_cast<int>(std::lround(100 * model.mt.tendon_strain_warning))) +
                                                " % (StatMusc's limit)", &mu.id, {}, true};
       Warning velocity{"fiber_velocity_above_max", "fiber shortening velocity at or above V^max = 10 L_o^M/s: dynamic force set to 0", &mu.id, {}, true};
       Warning unconverged{"equilibrium_not_converged", "fiber-tendon equilibrium residual above 1e-9 F_o^M: values are the solver's last iterate", &mu.id, {}, true};
       Warning stretched{"overstretched", "musculotendon longer than L_s^T + 1.6 L_o^M cos(alpha_0): passive force only (the thesis would report zero)", &mu.id, {}, true};
+      const std::uint8_t* fl = res.flags.data() + m * n;
       for (std::size_t i = 0; i < n; ++i) {
-        const MuscleState& s = frames[i].states[m];
-        if (s.strain_warning) strain.frames.push_back(i);
-        if (s.velocity_warning) velocity.frames.push_back(i);
-        if (!s.converged) unconverged.frames.push_back(i);
-        if (s.state == FiberState::Overstretched) stretched.frames.push_back(i);
+        if (fl[i] & kFlagStrain) strain.frames.push_back(i);
+        if (fl[i] & kFlagVelocity) velocity.frames.push_back(i);
+        if (fl[i] & kFlagUnconverged) unconverged.frames.push_back(i);
+        if (fl[i] & kFlagOverstretched) stretched.frames.push_back(i);
       }
       for (Warning* x : {&strain, &velocity, &unconverged, &stretched})
         if (!x->frames.empty()) warnings.push_back(std::move(*x));
@@ -746,39 +849,41 @@ std::string encodeResponse(const Model& model, const Request& req, const Compute
   w.key("frames");
   w.beginObject();
   if (req.endpoint == Endpoint::Forces && n > 0) {
+    const auto& fs = res.summary;
     w.key("status");
-    w.series(n, [&](std::size_t i) { return toString(frames[i].forces.status); });
+    w.series(n, [&](std::size_t i) { return toString(fs[i].status); });
     w.key("objective");
-    w.series(n, [&](std::size_t i) { return frames[i].forces.objective; });
+    w.series(n, [&](std::size_t i) { return fs[i].objective; });
     w.key("iterations");
-    w.series(n, [&](std::size_t i) { return static_cast<std::size_t>(frames[i].forces.iterations); });
+    w.series(n, [&](std::size_t i) { return static_cast<std::size_t>(fs[i].iterations); });
     w.key("max_activation");
-    w.series(n, [&](std::size_t i) { return frames[i].forces.max_activation; });
-    const ForceProblem& p0 = frames[0].problem;
+    w.series(n, [&](std::size_t i) { return fs[i].max_activation; });
     w.key("residuals");
     w.beginObject();
-    for (int r = 0; r < p0.rows; ++r) {
-      w.key(kCoordIds[static_cast<std::size_t>(p0.coord[static_cast<std::size_t>(r)])]);
-      w.series(n, [&](std::size_t i) { return frames[i].forces.residual_Nm[static_cast<std::size_t>(r)]; });
+    for (int r = 0; r < res.rows; ++r) {
+      const auto ur = static_cast<std::size_t>(r);
+      w.key(kCoordIds[static_cast<std::size_t>(res.row_coord[ur])]);
+      w.series(n, [&](std::size_t i) { return fs[i].residual_Nm[ur]; });
     }
     w.endObject();
     if (req.options.reserves.enabled) {
       w.key("reserve_torques");
       w.beginObject();
-      for (int r = 0; r < p0.rows; ++r) {
-        w.key(kCoordIds[static_cast<std::size_t>(p0.coord[static_cast<std::size_t>(r)])]);
-        w.series(n, [&](std::size_t i) { return frames[i].forces.reserve_torque_Nm[static_cast<std::size_t>(r)]; });
+      for (int r = 0; r < res.rows; ++r) {
+        const auto ur = static_cast<std::size_t>(r);
+        w.key(kCoordIds[static_cast<std::size_t>(res.row_coord[ur])]);
+        w.series(n, [&](std::size_t i) { return fs[i].reserve_torque_Nm[ur]; });
       }
       w.endObject();
     }
     std::vector<std::size_t> infeasible, other, reserved;
     for (std::size_t i = 0; i < n; ++i) {
-      const FrameStatus s = frames[i].forces.status;
+      const FrameStatus s = fs[i].status;
       if (s == FrameStatus::Infeasible) infeasible.push_back(i);
       else if (s != FrameStatus::Optimal) other.push_back(i);
       if (req.options.reserves.enabled)
-        for (int r = 0; r < p0.rows; ++r)
-          if (std::abs(frames[i].forces.reserve_torque_Nm[static_cast<std::size_t>(r)]) > 1e-3) {
+        for (int r = 0; r < res.rows; ++r)
+          if (std::abs(fs[i].reserve_torque_Nm[static_cast<std::size_t>(r)]) > 1e-3) {
             reserved.push_back(i);
             break;
           }
@@ -808,14 +913,26 @@ std::string encodeResponse(const Model& model, const Request& req, const Compute
     if (x.hasFrames) {
       w.key("frames");
       w.beginArray();
-      for (std::size_t f : x.frames) w.value(f);
+      for (std::size_t f : x.frames) {
+        w.value(f);
+      }
       w.endArray();
     }
     w.endObject();
   }
   w.endArray();
   w.endObject();
-  return w.take();
+  w.finish();
+}
+
+std::string encodeResponse(const Model& model, const Request& request, const ComputeResult& result) {
+  std::string out;
+  out.reserve(256 + result.frames * (result.slots.size() + 30) * 20);
+  writeResponse(model, request, result, [&out](std::string_view piece) {
+    out += piece;
+    return true;
+  });
+  return out;
 }
 
 std::string encodeProblem(const Problem& p) {
@@ -827,7 +944,8 @@ std::string encodeProblem(const Problem& p) {
   ordered_json errs = ordered_json::array();
   for (const auto& e : p.errors) errs.push_back({{"pointer", e.pointer}, {"message", e.message}});
   j["errors"] = errs;
-  return j.dump();
+  // Messages may quote the request (a path, a key): never let a stray byte turn a 4xx into a 500.
+  return j.dump(-1, ' ', false, ordered_json::error_handler_t::replace);
 }
 
 std::string encodeModel(const Model& m) {
@@ -859,9 +977,9 @@ std::string encodeModel(const Model& m) {
   return j.dump();
 }
 
-std::string encodeHealth(const Model& m, std::size_t threads) {
+std::string encodeHealth(const Model& m, std::size_t threads, std::string_view status) {
   ordered_json j;
-  j["status"] = "ok";
+  j["status"] = status;
   j["model"] = m.name;
   j["muscles"] = m.muscles.size();
   j["threads"] = threads;

@@ -1,12 +1,28 @@
 #pragma once
 // Runs a decoded request's frames through the core pipeline on the shared worker pool.
+#include <chrono>
+#include <stdexcept>
+
 #include "api.hpp"
 #include "worker_pool.hpp"
 
 namespace lemmm::server {
 
+// The request's time limit passed before its frames were computed.
+class DeadlineExceeded : public std::runtime_error {
+ public:
+  DeadlineExceeded(std::size_t done, std::size_t total)
+      : std::runtime_error("time limit exceeded"), frames_done(done), frames_total(total) {}
+  std::size_t frames_done, frames_total;
+};
+
+// The series a response carries (ComputeResult::slots), in response order.
+std::vector<SeriesSlot> planSlots(const Model& model, const std::vector<Quantity>& outputs);
+
 // Results are identical whatever the number of threads: each frame is computed independently by the
-// same code, and nothing is accumulated across frames. Throws QueueFull when the pool is saturated.
-ComputeResult compute(const Model& model, WorkerPool& pool, const Request& request);
+// same code, and nothing is accumulated across frames. Throws QueueFull when the pool is saturated and
+// DeadlineExceeded when `deadline` passes before every frame is done (checked before each frame).
+ComputeResult compute(const Model& model, WorkerPool& pool, const Request& request,
+                      std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
 }  // namespace lemmm::server

@@ -42,8 +42,19 @@ void WorkerPool::run() {
       task = std::move(queue_.front());
       queue_.pop_front();
     }
+    busy_.fetch_add(1, std::memory_order_relaxed);
+    const auto t0 = std::chrono::steady_clock::now();
     task();
+    busy_ns_.fetch_add(static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                      std::chrono::steady_clock::now() - t0).count()),
+                       std::memory_order_relaxed);
+    busy_.fetch_sub(1, std::memory_order_relaxed);
   }
+}
+
+std::size_t WorkerPool::queueDepth() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return queue_.size();
 }
 
 void WorkerPool::parallelFor(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body) {

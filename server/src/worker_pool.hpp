@@ -1,8 +1,11 @@
 #pragma once
 // A fixed set of worker threads shared by every request, with a bounded task queue. Requests split their
 // frames into tasks; a full queue is reported to the caller (the server answers 503) instead of growing.
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <mutex>
@@ -26,6 +29,13 @@ class WorkerPool {
 
   [[nodiscard]] std::size_t threadCount() const noexcept { return workers_.size(); }
   [[nodiscard]] std::size_t queueCapacity() const noexcept { return capacity_; }
+  // Observability (GET /metrics): tasks waiting, workers running a task now, and the total time workers
+  // have spent running tasks since the pool started (utilisation = busy time / (threads x uptime)).
+  [[nodiscard]] std::size_t queueDepth() const;
+  [[nodiscard]] std::size_t busyWorkers() const noexcept { return busy_.load(std::memory_order_relaxed); }
+  [[nodiscard]] double busySeconds() const noexcept {
+    return static_cast<double>(busy_ns_.load(std::memory_order_relaxed)) * 1e-9;
+  }
 
   // Enqueues a task; false if the queue is full.
   bool trySubmit(std::function<void()> task);
@@ -39,10 +49,12 @@ class WorkerPool {
   void run();
   std::vector<std::thread> workers_;
   std::deque<std::function<void()>> queue_;
-  std::mutex mu_;
+  mutable std::mutex mu_;
   std::condition_variable cv_;
   std::size_t capacity_;
   bool stop_ = false;
+  std::atomic<std::size_t> busy_{0};
+  std::atomic<std::uint64_t> busy_ns_{0};
 };
 
 }  // namespace lemmm::server

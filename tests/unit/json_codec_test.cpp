@@ -2,6 +2,10 @@
 // decoding of valid bodies.
 #include "json_codec.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include "service.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -197,6 +201,94 @@ TEST(Encoder, ProblemDocumentsCarryPointers) {
   EXPECT_EQ(j["status"], 422);
   EXPECT_EQ(j["errors"][0]["pointer"], "");
   EXPECT_TRUE(j.contains("title"));
+}
+
+
+TEST(Validator, DuplicateKeysAre422AtTheRepeatedKey) {
+  EXPECT_REJECTED(R"({"time": [0, 1], "time": [0, 2]})", 422, "/time");
+  EXPECT_REJECTED(R"({"time": [0, 1], "coordinates": {"knee_angle": [0, 0], "knee_angle": [-1, -1]}})", 422,
+                  "/coordinates/knee_angle");
+  // The same key in two different objects is not a duplicate.
+  EXPECT_EQ(rejection(R"({"time": [0, 1], "coordinates": {"knee_angle": [0, 0]}, "speeds": {"knee_angle": [0, 0]}})").status, 200);
+}
+
+TEST(Validator, DeepNestingIs400BeforeAnythingIsBuilt) {
+  std::string deep = R"({"time": )" + std::string(100000, '[') + std::string(100000, ']') + "}";
+  const Problem p = rejection(deep);
+  EXPECT_EQ(p.status, 400);
+  ASSERT_EQ(p.errors.size(), 1u);
+  EXPECT_EQ(p.errors[0].pointer.rfind("/time/0/0/0", 0), 0u) << p.errors[0].pointer;
+  // 31 levels are allowed (a trial nests 4 deep; this is only refused as a trial).
+  EXPECT_EQ(rejection(R"({"time": )" + std::string(30, '[') + std::string(30, ']') + "}").status, 422);
+}
+
+TEST(Validator, TooManyFramesIs413AtTime) {
+  json j;
+  j["time"] = std::vector<double>(1001, 0.0);
+  try {
+    decodeRequest(test::bundledModel(), Endpoint::Geometry, j.dump(), RequestLimits{1000});
+    FAIL() << "accepted";
+  } catch (const RequestError& e) {
+    EXPECT_EQ(e.problem().status, 413);
+    ASSERT_FALSE(e.problem().errors.empty());
+    EXPECT_EQ(e.problem().errors[0].pointer, "/time");
+  }
+  json ok = smallTrial();
+  EXPECT_NO_THROW(decodeRequest(test::bundledModel(), Endpoint::Geometry, ok.dump(), RequestLimits{3}));
+}
+
+TEST(Encoder, ProblemsQuotingInvalidUtf8StayValidJson) {
+  Problem p;
+  p.status = 404;
+  p.title = "Not found";
+  p.detail = std::string("no resource at /\xff\xfe");
+  const json j = json::parse(encodeProblem(p));  // would throw on invalid UTF-8
+  EXPECT_EQ(j["status"], 404);
+}
+
+TEST(Encoder, StreamedResponseEqualsTheWholeOneInBoundedPieces) {
+  const Model& m = test::bundledModel();
+  std::ifstream in(test::bundledTrialPath());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const Request r = decodeRequest(m, Endpoint::MuscleState, ss.str());
+  WorkerPool pool(2, 64);
+  const ComputeResult c = compute(m, pool, r);
+  const std::string whole = encodeResponse(m, r, c);
+  std::string joined;
+  std::size_t pieces = 0, largest = 0;
+  writeResponse(m, r, c, [&](std::string_view piece) {
+    joined += piece;
+    ++pieces;
+    largest = std::max(largest, piece.size());
+    return true;
+  });
+  EXPECT_EQ(joined, whole);
+  EXPECT_GT(pieces, 10u);                  // ~1 MB in ~64 KiB pieces
+  EXPECT_LE(largest, 64u * 1024u + 4096u);  // a piece is flushed as soon as it reaches 64 KiB
+  EXPECT_TRUE(json::accept(whole));
+  // A sink that refuses (the client went away) stops the writer.
+  std::size_t calls = 0;
+  EXPECT_THROW(writeResponse(m, r, c, [&](std::string_view) { return ++calls < 3; }), ResponseAborted);
+  EXPECT_EQ(calls, 3u);
+}
+
+TEST(Service, DeadlineInThePastComputesNothing) {
+  const Model& m = test::bundledModel();
+  const Request r = decodeRequest(m, Endpoint::Forces, smallTrial().dump());
+  WorkerPool pool(2, 64);
+  try {
+    (void)compute(m, pool, r, std::chrono::steady_clock::now() - std::chrono::seconds(1));
+    FAIL() << "no DeadlineExceeded";
+  } catch (const DeadlineExceeded& e) {
+    EXPECT_EQ(e.frames_done, 0u);
+    EXPECT_EQ(e.frames_total, 3u);
+  }
+  // The same request without a deadline: three frames, a summary per frame.
+  const ComputeResult c = compute(m, pool, r);
+  EXPECT_EQ(c.frames, 3u);
+  EXPECT_EQ(c.summary.size(), 3u);
+  EXPECT_EQ(c.rows, 2);  // hip_flexion and knee_angle torques
 }
 
 }  // namespace
