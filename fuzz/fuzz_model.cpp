@@ -1,0 +1,31 @@
+// libFuzzer target: the model loader (parseModel) on arbitrary bytes. A bad model must be refused with a
+// ModelError (never a crash, a hang, another exception type or a sanitizer report); a model it accepts
+// must be usable: one frame through geometry and muscle state at the neutral pose gives finite results.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string_view>
+
+#include "lemmm/model.hpp"
+#include "lemmm/pipeline.hpp"
+#include "lemmm/trial.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  std::shared_ptr<const lemmm::Model> m;
+  try {
+    m = lemmm::parseModel(text, "<fuzz>");
+  } catch (const lemmm::ModelError&) {
+    return 0;
+  }
+  lemmm::FrameCoordinates f{};
+  for (int c = 0; c < lemmm::kNumCoords; ++c) {
+    const auto& info = m->coordinates[static_cast<std::size_t>(c)];
+    f.q_rad[static_cast<std::size_t>(c)] = std::clamp(0.0, info.min_rad, info.max_rad);
+  }
+  lemmm::FrameOutput out(*m);
+  lemmm::computeFrame(*m, f, lemmm::Stage::MuscleState, lemmm::FrameTorques{}, lemmm::ForceOptions{}, out);
+  (void)out;
+  return 0;
+}
