@@ -7,8 +7,10 @@ wrk.headers["Content-Type"] = "application/json"
 wrk.path = os.getenv("LEMMM_PATH") or "/forces"
 
 done = function(summary, latency, requests)
-  io.write(string.format("requests/s %.1f, latency median %.2f ms, p90 %.2f ms, p99 %.2f ms, max %.2f ms, errors %d\n",
-    summary.requests / (summary.duration / 1e6), latency:percentile(50) / 1000, latency:percentile(90) / 1000,
-    latency:percentile(99) / 1000, latency.max / 1000,
-    summary.errors.connect + summary.errors.read + summary.errors.write + summary.errors.status + summary.errors.timeout))
+  local e = summary.errors
+  io.write(string.format("requests %d in %.1f s: %.1f req/s; latency p50 %.2f ms, p90 %.2f ms, p99 %.2f ms, max %.2f ms; " ..
+    "non-2xx %d, socket errors %d (connect %d, read %d, write %d, timeout %d)\n",
+    summary.requests, summary.duration / 1e6, summary.requests / (summary.duration / 1e6),
+    latency:percentile(50) / 1000, latency:percentile(90) / 1000, latency:percentile(99) / 1000, latency.max / 1000,
+    e.status, e.connect + e.read + e.write + e.timeout, e.connect, e.read, e.write, e.timeout))
 end

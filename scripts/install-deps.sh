@@ -1,26 +1,33 @@
 #!/usr/bin/env bash
 # The single list of Debian 12 packages lemmm needs to build, test, benchmark and serve.
 # README's two commands, .ci/run and the Dockerfile all call this script.
-# Usage: scripts/install-deps.sh            (build + run + test)
-#        scripts/install-deps.sh --runtime  (only what the server needs at run time; used by the Dockerfile's final stage)
+# Usage: scripts/install-deps.sh            (build + run + test + benchmark + fuzz)
+#        scripts/install-deps.sh --server   (only what building lemmm-server needs; the Dockerfile's build stage)
+#        scripts/install-deps.sh --runtime  (only what the server needs at run time; the Dockerfile's final stage)
 set -euo pipefail
 
-BUILD_PACKAGES=(
+SERVER_PACKAGES=(
   build-essential cmake pkg-config ninja-build
   libeigen3-dev            # linear algebra (header-only)
   coinor-libipopt-dev      # reference NLP solver (Ipopt 3.11 with MUMPS)
-  libcpp-httplib-dev       # HTTP server
+  libcpp-httplib-dev       # HTTP server (built with zlib and brotli: gzip/br responses)
   nlohmann-json3-dev       # JSON
+)
+BUILD_PACKAGES=(
+  "${SERVER_PACKAGES[@]}"
+  clang libclang-rt-14-dev # libFuzzer targets (fuzz/, scripts/fuzz.sh)
   libgtest-dev libgmock-dev googletest   # unit tests
   libbenchmark-dev         # Google Benchmark
   curl ca-certificates     # contract tests and README example
   wrk                      # HTTP load benchmarks (bench/)
   python3 python3-matplotlib   # docs/validation.md plots (scripts/plot_validation.py)
 )
-RUNTIME_PACKAGES=(coinor-libipopt1v5 libcpp-httplib0.11 ca-certificates curl)  # the Dockerfile's final stage
+RUNTIME_PACKAGES=(coinor-libipopt1v5 libcpp-httplib0.11)  # the Dockerfile's final stage (health check: lemmm-server --probe)
 
 if [[ "${1:-}" == "--runtime" ]]; then
   wanted=("${RUNTIME_PACKAGES[@]}")
+elif [[ "${1:-}" == "--server" ]]; then
+  wanted=("${SERVER_PACKAGES[@]}")
 else
   wanted=("${BUILD_PACKAGES[@]}")
 fi
@@ -30,7 +37,7 @@ for p in "${wanted[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 # Node.js and npm run the API contract tests; a machine that already has them (any version >= 18) keeps its own.
-if [[ "${1:-}" != "--runtime" ]] && ! command -v npm >/dev/null 2>&1; then
+if [[ -z "${1:-}" ]] && ! command -v npm >/dev/null 2>&1; then
   missing+=(nodejs npm)
 fi
 

@@ -1,27 +1,33 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test: unit tests and the live API contract tests
-# (Release), the unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, and the concurrency tests
-# under ThreadSanitizer. .ci/run calls exactly this script.
+# (Release); the same unit and contract tests under AddressSanitizer + UndefinedBehaviorSanitizer; the
+# concurrency tests under ThreadSanitizer; and each libFuzzer target for LEMMM_FUZZ_SECONDS (default 60)
+# under ASan + UBSan. .ci/run calls exactly this script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
+start=$SECONDS
+stage() { echo "== $1 ($((SECONDS - start)) s so far)"; }
 
 bash scripts/install-deps.sh
 (cd tests/contract && npm ci --no-audit --no-fund --loglevel=error)
 
-echo "== Release build and all tests (unit + contract)"
+stage "Release build and all tests (unit + contract)"
 cmake --preset release -DLEMMM_BUILD_TESTS=ON -DLEMMM_BUILD_BENCH=ON -DLEMMM_BUILD_SERVER=ON
 cmake --build --preset release -j "$jobs"
 ctest --preset release -j "$jobs"
 
-echo "== ASan + UBSan: unit tests"
+stage "ASan + UBSan: unit and contract tests"
 cmake --preset asan
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs"
 
-echo "== ThreadSanitizer: concurrency tests"
+stage "ThreadSanitizer: concurrency tests"
 cmake --preset tsan
 cmake --build --preset tsan -j "$jobs" --target concurrency_tests
 ctest --preset tsan -j "$jobs"
 
-echo "All tests passed."
+stage "libFuzzer (ASan + UBSan): request parser and validator, model loader"
+bash scripts/fuzz.sh "${LEMMM_FUZZ_SECONDS:-60}"
+
+echo "All tests passed in $((SECONDS - start)) s."
