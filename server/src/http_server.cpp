@@ -127,8 +127,8 @@ struct BodyRead {
   bool late = false;
 };
 
-// Reads a request body under the size limit and the request's deadline. The whole body is consumed (so
-// that the connection stays in step) unless the deadline passes; at most `keep` bytes are kept (0: none).
+// Reads a request body under the size limit and the request's deadline, keeping it if `keep`. Reading
+// stops at the limit or the deadline; the caller then closes the connection (RequestScope::close).
 BodyRead readBody(const httplib::Request& req, const httplib::ContentReader& reader, std::size_t limit,
                   Clock::time_point deadline, bool keep) {
   BodyRead r;
@@ -145,12 +145,12 @@ BodyRead readBody(const httplib::Request& req, const httplib::ContentReader& rea
       return false;
     }
     total += n;
-    if (total > limit) {
-      if (!r.too_large) std::string().swap(r.body);
+    if (total > limit) {  // a chunked body over the limit: stop reading it (the connection is closed)
+      std::string().swap(r.body);
       r.too_large = true;
-    } else if (keep) {
-      r.body.append(data, n);
+      return false;
     }
+    if (keep) r.body.append(data, n);
     return true;
   });
   tl.body_bytes = total;
