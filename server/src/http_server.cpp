@@ -312,7 +312,7 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
           auto payload = std::make_shared<std::pair<Request, ComputeResult>>();
           payload->first = decodeRequest(model, ep, b.body, limits);
           std::string().swap(b.body);  // the trial is decoded: do not hold the text while computing
-          payload->second = compute(model, pool, payload->first, deadline);
+          payload->second = compute(model, pool, payload->first, deadline, &metrics.framesProcessed());
           const ComputeResult& c = payload->second;
           tl.frames = c.frames;
           metrics.recordFrames(endpointPath(ep), c.frames);

@@ -1,5 +1,7 @@
 #include "json_codec.hpp"
 
+#include "request_log.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -687,27 +689,7 @@ class JsonWriter {
     if (!first_) out_ += ',';
     first_ = false;
   }
-  void writeString(std::string_view s) {
-    out_ += '"';
-    for (char c : s) {
-      switch (c) {
-        case '"': out_ += "\\\""; break;
-        case '\\': out_ += "\\\\"; break;
-        case '\n': out_ += "\\n"; break;
-        case '\t': out_ += "\\t"; break;
-        case '\r': out_ += "\\r"; break;
-        default:
-          if (static_cast<unsigned char>(c) < 0x20) {
-            char b[8];
-            std::snprintf(b, sizeof b, "\\u%04x", c);
-            out_ += b;
-          } else {
-            out_ += c;
-          }
-      }
-    }
-    out_ += '"';
-  }
+  void writeString(std::string_view s) { out_ += jsonString(s); }
   const ResponseSink& sink_;
   std::string out_;
   bool first_ = true;
@@ -757,26 +739,20 @@ void writeResponse(const Model& model, const Request& req, const ComputeResult& 
   w.endObject();
 
   // Coordinates and speeds as computed (joint convention), with the patella angle theta5.
-  w.key("coordinates");
-  w.beginObject();
-  for (int c = 0; c < kNumCoords; ++c) {
-    const auto uc = static_cast<std::size_t>(c);
-    w.key(kCoordIds[uc]);
-    w.series(n, [&](std::size_t i) { return res.prepared.frames[i].q_rad[uc]; });
-  }
-  w.key("patella_angle");
-  w.series(n, [&](std::size_t i) { return res.patella_rad[i]; });
-  w.endObject();
-  w.key("speeds");
-  w.beginObject();
-  for (int c = 0; c < kNumCoords; ++c) {
-    const auto uc = static_cast<std::size_t>(c);
-    w.key(kCoordIds[uc]);
-    w.series(n, [&](std::size_t i) { return res.prepared.frames[i].qdot_rad_s[uc]; });
-  }
-  w.key("patella_angle");
-  w.series(n, [&](std::size_t i) { return res.patella_rad_s[i]; });
-  w.endObject();
+  const auto jointSeries = [&](const char* key, auto&& value, const std::vector<double>& patella) {
+    w.key(key);
+    w.beginObject();
+    for (int c = 0; c < kNumCoords; ++c) {
+      const auto uc = static_cast<std::size_t>(c);
+      w.key(kCoordIds[uc]);
+      w.series(n, [&](std::size_t i) { return value(res.prepared.frames[i], uc); });
+    }
+    w.key("patella_angle");
+    w.series(n, [&](std::size_t i) { return patella[i]; });
+    w.endObject();
+  };
+  jointSeries("coordinates", [](const FrameCoordinates& f, std::size_t c) { return f.q_rad[c]; }, res.patella_rad);
+  jointSeries("speeds", [](const FrameCoordinates& f, std::size_t c) { return f.qdot_rad_s[c]; }, res.patella_rad_s);
   if (res.prepared.anySpeedDerived()) {
     std::size_t count = 0;
     w.key("speeds_derived");
@@ -858,24 +834,18 @@ void writeResponse(const Model& model, const Request& req, const ComputeResult& 
     w.series(n, [&](std::size_t i) { return static_cast<std::size_t>(fs[i].iterations); });
     w.key("max_activation");
     w.series(n, [&](std::size_t i) { return fs[i].max_activation; });
-    w.key("residuals");
-    w.beginObject();
-    for (int r = 0; r < res.rows; ++r) {
-      const auto ur = static_cast<std::size_t>(r);
-      w.key(kCoordIds[static_cast<std::size_t>(res.row_coord[ur])]);
-      w.series(n, [&](std::size_t i) { return fs[i].residual_Nm[ur]; });
-    }
-    w.endObject();
-    if (req.options.reserves.enabled) {
-      w.key("reserve_torques");
+    const auto perRow = [&](const char* key, std::array<double, kNumTorqueCoords> FrameSummary::*member) {
+      w.key(key);
       w.beginObject();
       for (int r = 0; r < res.rows; ++r) {
         const auto ur = static_cast<std::size_t>(r);
         w.key(kCoordIds[static_cast<std::size_t>(res.row_coord[ur])]);
-        w.series(n, [&](std::size_t i) { return fs[i].reserve_torque_Nm[ur]; });
+        w.series(n, [&](std::size_t i) { return (fs[i].*member)[ur]; });
       }
       w.endObject();
-    }
+    };
+    perRow("residuals", &FrameSummary::residual_Nm);
+    if (req.options.reserves.enabled) perRow("reserve_torques", &FrameSummary::reserve_torque_Nm);
     std::vector<std::size_t> infeasible, other, reserved;
     for (std::size_t i = 0; i < n; ++i) {
       const FrameStatus s = fs[i].status;

@@ -34,6 +34,9 @@ class Metrics {
   void setDraining() noexcept { draining_.store(true); }
   [[nodiscard]] bool draining() const noexcept { return draining_.load(); }
 
+  // Incremented by compute() frame by frame: progress of long requests, visible while they run.
+  std::atomic<std::uint64_t>& framesProcessed() noexcept { return frames_processed_; }
+
   [[nodiscard]] std::string render() const;
 
  private:
@@ -51,6 +54,7 @@ class Metrics {
   std::map<std::string, std::uint64_t> frames_;
   std::array<std::uint64_t, kStatuses> solver_{};
   std::atomic<long> in_flight_{0};
+  std::atomic<std::uint64_t> frames_processed_{0};
   std::atomic<bool> draining_{false};
 };
 

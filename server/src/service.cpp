@@ -97,7 +97,7 @@ bool allFinite(const Model& model, const FrameCoordinates& in, const FrameOutput
 }  // namespace
 
 ComputeResult compute(const Model& model, WorkerPool& pool, const Request& req,
-                      std::chrono::steady_clock::time_point deadline) {
+                      std::chrono::steady_clock::time_point deadline, std::atomic<std::uint64_t>* frames_done) {
   ComputeResult res;
   res.prepared = prepareTrial(model, req.trial);
   const std::size_t n = res.prepared.frames.size();
@@ -167,6 +167,7 @@ ComputeResult compute(const Model& model, WorkerPool& pool, const Request& req,
         }
       }
       done.fetch_add(1, std::memory_order_relaxed);
+      if (frames_done) frames_done->fetch_add(1, std::memory_order_relaxed);
     }
   });
   if (badFrame.load() >= 0)

@@ -1,6 +1,8 @@
 #pragma once
 // Runs a decoded request's frames through the core pipeline on the shared worker pool.
+#include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <stdexcept>
 
 #include "api.hpp"
@@ -22,7 +24,9 @@ std::vector<SeriesSlot> planSlots(const Model& model, const std::vector<Quantity
 // Results are identical whatever the number of threads: each frame is computed independently by the
 // same code, and nothing is accumulated across frames. Throws QueueFull when the pool is saturated and
 // DeadlineExceeded when `deadline` passes before every frame is done (checked before each frame).
+// `frames_done`, if given, is incremented as each frame completes (live progress for GET /metrics).
 ComputeResult compute(const Model& model, WorkerPool& pool, const Request& request,
-                      std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
+                      std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max(),
+                      std::atomic<std::uint64_t>* frames_done = nullptr);
 
 }  // namespace lemmm::server
