@@ -285,7 +285,9 @@ TEST(Service, DeadlineInThePastComputesNothing) {
     EXPECT_EQ(e.frames_total, 3u);
   }
   // The same request without a deadline: three frames, a summary per frame.
-  const ComputeResult c = compute(m, pool, r);
+  std::atomic<std::uint64_t> progress{0};
+  const ComputeResult c = compute(m, pool, r, std::chrono::steady_clock::time_point::max(), &progress);
+  EXPECT_EQ(progress.load(), 3u);  // one count per finished frame
   EXPECT_EQ(c.frames, 3u);
   EXPECT_EQ(c.summary.size(), 3u);
   EXPECT_EQ(c.rows, 2);  // hip_flexion and knee_angle torques
