@@ -125,19 +125,51 @@ struct BodyRead {
   bool complete = false;
   bool too_large = false;
   bool late = false;
+  bool over_budget = false;  // the bodies held by all connections would exceed --max-inflight-body-bytes
+};
+
+// Bytes of request bodies held at once across connections (each body from its first byte until its
+// request is answered), so that many concurrent large bodies cannot exhaust memory.
+class BodyBudget {
+ public:
+  BodyBudget(std::atomic<std::uint64_t>& used, std::uint64_t cap) : used_(used), cap_(cap) {}
+  BodyBudget(const BodyBudget&) = delete;
+  BodyBudget& operator=(const BodyBudget&) = delete;
+  ~BodyBudget() { used_.fetch_sub(held_); }
+  bool take(std::uint64_t n) {
+    std::uint64_t cur = used_.load();
+    do {
+      if (cur + n > cap_) return false;
+    } while (!used_.compare_exchange_weak(cur, cur + n));
+    held_ += n;
+    return true;
+  }
+
+ private:
+  std::atomic<std::uint64_t>& used_;
+  const std::uint64_t cap_;
+  std::uint64_t held_ = 0;
 };
 
 // Reads a request body under the size limit and the request's deadline, keeping it if `keep`. Reading
 // stops at the limit or the deadline; the caller then closes the connection (RequestScope::close).
 BodyRead readBody(const httplib::Request& req, const httplib::ContentReader& reader, std::size_t limit,
-                  Clock::time_point deadline, bool keep) {
+                  Clock::time_point deadline, BodyBudget* keep) {
   BodyRead r;
   const std::string declared = req.get_header_value("Content-Length");
   if (!declared.empty() && std::strtoull(declared.c_str(), nullptr, 10) > limit) {
     r.too_large = true;  // cpp-httplib refuses to read it; the connection is closed after the answer
     return r;
   }
-  if (keep && !declared.empty()) r.body.reserve(std::strtoull(declared.c_str(), nullptr, 10));
+  if (keep && !declared.empty()) {
+    const std::size_t n = std::strtoull(declared.c_str(), nullptr, 10);
+    if (!keep->take(n)) {
+      r.over_budget = true;
+      return r;
+    }
+    r.body.reserve(n);
+  }
+  const bool chunked = declared.empty();
   std::size_t total = 0;
   r.complete = reader([&](const char* data, std::size_t n) {
     if (Clock::now() > deadline) {
@@ -150,7 +182,14 @@ BodyRead readBody(const httplib::Request& req, const httplib::ContentReader& rea
       r.too_large = true;
       return false;
     }
-    if (keep) r.body.append(data, n);
+    if (keep) {
+      if (chunked && !keep->take(n)) {
+        std::string().swap(r.body);
+        r.over_budget = true;
+        return false;
+      }
+      r.body.append(data, n);
+    }
     return true;
   });
   tl.body_bytes = total;
@@ -285,14 +324,22 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
     return [&, ep](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader) {
       const Clock::time_point deadline = tl.start + requestTimeout;
       if (!authorized(req)) {
-        const BodyRead b = readBody(req, reader, cfg.max_body_bytes, deadline, false);
+        const BodyRead b = readBody(req, reader, cfg.max_body_bytes, deadline, nullptr);
         tl.close = !b.complete || b.too_large;
         refuseUnauthorized(res, req.has_header("Authorization"));
         finish(res);
         return;
       }
-      BodyRead b = readBody(req, reader, cfg.max_body_bytes, deadline, true);
-      if (b.too_large) {
+      BodyBudget budget(metrics.bodyBytesInFlight(), cfg.max_inflight_body_bytes);
+      BodyRead b = readBody(req, reader, cfg.max_body_bytes, deadline, &budget);
+      if (b.over_budget) {
+        tl.close = true;
+        res.set_header("Retry-After", "1");
+        sendProblem(res, simpleProblem(503, "Server busy",
+                                       "the request bodies being received exceed the server's limit of " +
+                                           std::to_string(cfg.max_inflight_body_bytes) +
+                                           " bytes at once (--max-inflight-body-bytes); retry shortly"));
+      } else if (b.too_large) {
         tl.close = !b.complete;
         sendProblem(res, simpleProblem(413, "Payload too large",
                                        "the request body exceeds the server's limit of " + std::to_string(cfg.max_body_bytes) +
@@ -364,7 +411,7 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
   // Every other request that can carry a body: drain it (bounded: nothing is kept), then 405 on a known
   // path or 404, so that neither an unbounded chunked body nor unread bytes reach cpp-httplib's handling.
   const auto drainAndRefuse = [&](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader) {
-    const BodyRead b = readBody(req, reader, cfg.max_body_bytes, tl.start + requestTimeout, false);
+    const BodyRead b = readBody(req, reader, cfg.max_body_bytes, tl.start + requestTimeout, nullptr);
     tl.close = !b.complete || b.too_large;
     if (isComputeRoute(req.path) || isGetRoute(req.path)) {
       res.set_header("Allow", isComputeRoute(req.path) ? "POST, OPTIONS" : "GET, HEAD, OPTIONS");

@@ -16,6 +16,7 @@ struct ServerConfig {
   std::size_t connection_threads = 128;     // HTTP connections served at once (more wait to be accepted)
   std::size_t max_body_bytes = 64u << 20;   // request body limit (413 above it)
   std::size_t max_frames = 100000;          // frames per request (413 above it)
+  std::size_t max_inflight_body_bytes = std::size_t{1} << 30;  // bodies held at once by all connections (503 above)
   double request_timeout_s = 120.0;         // body read + queueing + computing (408 / 503 when exceeded)
   int read_timeout_s = 5;                   // idle time allowed between two reads of a request
   std::size_t keep_alive_requests = 100;    // requests per kept-alive connection

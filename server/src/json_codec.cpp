@@ -296,6 +296,7 @@ namespace {
 
 constexpr int kMaxDepth = 32;  // a trial nests 4 deep; deeper bodies are refused before they cost anything
 struct TooDeep {};
+struct TooManyValues {};
 
 // Finds, in a body the fast parse refused for nesting or duplicate keys, the pointer to blame.
 class StructureTracker : public nlohmann::json_sax<json> {
@@ -358,16 +359,25 @@ Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view bo
   json doc;
   // Duplicate keys would silently lose a value (nlohmann keeps the last): they are refused (422), found
   // cheaply during the one parse; deep nesting is refused (400) before it can cost stack or time.
+  // The document is also held to a budget of values, what a trial of limits.max_frames frames can
+  // hold, so that a body of many tiny values cannot make the parsed document ten times its size.
   bool duplicateKey = false;
   std::vector<std::unordered_set<std::string>> objectKeys;
+  const std::size_t valueBudget = limits.max_frames * (2 * kNumCoords + kNumTorqueCoords + 1) + 4096;
+  std::size_t values = 0;
   const json::parser_callback_t guard = [&](int depth, json::parse_event_t ev, json& parsed) {
     switch (ev) {
       case json::parse_event_t::object_start:
         if (depth >= kMaxDepth) throw TooDeep{};
+        if (++values > valueBudget) throw TooManyValues{};
         objectKeys.emplace_back();
         break;
       case json::parse_event_t::array_start:
         if (depth >= kMaxDepth) throw TooDeep{};
+        if (++values > valueBudget) throw TooManyValues{};
+        break;
+      case json::parse_event_t::value:
+        if (++values > valueBudget) throw TooManyValues{};
         break;
       case json::parse_event_t::key:
         if (!objectKeys.back().insert(parsed.get_ref<const std::string&>()).second) duplicateKey = true;
@@ -384,6 +394,14 @@ Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view bo
     doc = json::parse(body.begin(), body.end(), guard);
   } catch (const TooDeep&) {
     tooDeep = true;
+  } catch (const TooManyValues&) {
+    Problem p;
+    p.status = 413;
+    p.title = "Too many values";
+    p.detail = "The request body holds more than " + std::to_string(valueBudget) + " JSON values, more than a trial of " +
+               std::to_string(limits.max_frames) + " frames (--max-frames) can hold. Split the trial into shorter pieces.";
+    p.errors.push_back({"", "more than " + std::to_string(valueBudget) + " values"});
+    throw RequestError(std::move(p));
   } catch (const json::exception& e) {
     // Find where and why: overflowing numbers (well-formed JSON but values no double can hold: a 422 like
     // any non-finite value) are replaced by 0 one by one, until the body parses (422, listing each) or a

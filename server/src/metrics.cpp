@@ -92,6 +92,8 @@ std::string Metrics::render() const {
   family("lemmm_frames_processed_total", "counter",
          "Frames computed so far, counted as each finishes (including requests still running or later refused).");
   o << "lemmm_frames_processed_total " << frames_processed_.load(std::memory_order_relaxed) << '\n';
+  family("lemmm_request_body_bytes_in_flight", "gauge", "Bytes of request bodies held now, across connections.");
+  o << "lemmm_request_body_bytes_in_flight " << body_bytes_.load(std::memory_order_relaxed) << '\n';
   family("lemmm_http_requests_in_flight", "gauge", "Requests being read, computed or written now.");
   o << "lemmm_http_requests_in_flight " << inFlight() << '\n';
   family("lemmm_worker_queue_depth", "gauge", "Frame chunks waiting for a worker.");

@@ -36,6 +36,8 @@ class Metrics {
 
   // Incremented by compute() frame by frame: progress of long requests, visible while they run.
   std::atomic<std::uint64_t>& framesProcessed() noexcept { return frames_processed_; }
+  // Bytes of request bodies held now (the server's body budget counts against it).
+  std::atomic<std::uint64_t>& bodyBytesInFlight() noexcept { return body_bytes_; }
 
   [[nodiscard]] std::string render() const;
 
@@ -55,6 +57,7 @@ class Metrics {
   std::array<std::uint64_t, kStatuses> solver_{};
   std::atomic<long> in_flight_{0};
   std::atomic<std::uint64_t> frames_processed_{0};
+  std::atomic<std::uint64_t> body_bytes_{0};
   std::atomic<bool> draining_{false};
 };
 

@@ -235,6 +235,19 @@ TEST(Validator, TooManyFramesIs413AtTime) {
   }
   json ok = smallTrial();
   EXPECT_NO_THROW(decodeRequest(test::bundledModel(), Endpoint::Geometry, ok.dump(), RequestLimits{3}));
+  // Many small values anywhere (here one unknown key) are refused before the document grows past what
+  // a trial of max_frames frames can hold: 1000 frames allow 1000 * 21 + 4096 values.
+  json many = smallTrial();
+  many["padding"] = std::vector<int>(1000 * 23 + 4096, 0);
+  try {
+    decodeRequest(test::bundledModel(), Endpoint::Geometry, many.dump(), RequestLimits{1000});
+    FAIL() << "accepted";
+  } catch (const RequestError& e) {
+    EXPECT_EQ(e.problem().status, 413);
+    EXPECT_EQ(e.problem().title, "Too many values");
+  }
+  many["padding"] = std::vector<int>(1000 * 23, 0);  // within the budget: refused as a trial (unknown key)
+  EXPECT_EQ(rejection(many.dump()).status, 422);
 }
 
 TEST(Encoder, ProblemsQuotingInvalidUtf8StayValidJson) {
