@@ -279,7 +279,7 @@ std::shared_ptr<const Model> parseModel(std::string_view json_text, std::string 
   json doc;
   try {
     doc = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax errors, and numbers beyond double range (out_of_range.406)
     throw ModelError("", std::string("not valid JSON: ") + e.what());
   }
   if (!doc.is_object()) throw ModelError("", "the model document must be a JSON object");

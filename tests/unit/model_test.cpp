@@ -39,6 +39,15 @@ TEST(ModelLoader, RejectsAnUnknownBodyNamingTheField) {
   EXPECT_EQ(rejectionPointer(d), "/muscles/4/path/1/body");
 }
 
+// Found by fuzz_model: a number beyond double range escaped the loader as nlohmann's out_of_range (a
+// crash at start-up) instead of a ModelError.
+TEST(ModelLoader, RejectsNumbersBeyondDoubleRangeAsAModelError) {
+  EXPECT_THROW(parseModel("111e21212220002200000 0A"), ModelError);
+  std::string text = bundledJson().dump();
+  text.replace(text.find("550.0"), 5, "5e999");
+  EXPECT_THROW(parseModel(text), ModelError);
+}
+
 TEST(ModelLoader, RejectsUnsortedSplineKnots) {
   json d = bundledJson();
   auto& k = d["knee_splines"]["tibia_patella_x"]["knee_angle_rad"];
