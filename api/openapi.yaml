@@ -16,6 +16,8 @@ info:
 
     All three take the same body, a **trial** (`Trial`): a `time` series and per-coordinate series with one
     value per time entry. The service is stateless: frames are independent once speeds are known.
+    `GET /healthz`, `GET /model`, `GET /metrics` and `GET /openapi.yaml` serve liveness, the model, the
+    server's Prometheus metrics and this document.
 
     ## Conventions
     * **Units.** Responses are SI throughout: time s, lengths m, velocities m/s, forces N, torques N m,
@@ -39,39 +41,126 @@ info:
       35 `tib_post`, 36 `tib_ant`, 37 `flex_dig`, 38 `flex_hal`, 39 `per_brev`, 40 `per_long`,
       41 `per_tert`, 42 `ext_dig`, 43 `ext_hal`. Every 200 response of the compute endpoints has all 43,
       in this order.
+    * **JSON.** Request bodies are UTF-8 JSON (RFC 8259); a UTF-8 byte order mark before the value is
+      ignored. A key repeated in any object is a 422 (pointer of the repeated key), since which value was
+      meant is ambiguous.
+
+    ## HTTP
+    * **Request ids.** Every response carries `X-Request-Id`: the request's own `X-Request-Id` when it
+      matches `^[A-Za-z0-9._:-]{1,128}$`, otherwise a new random UUID (version 4). The server's log line of
+      the request carries the same id.
+    * **Authentication** (security scheme `bearerAuth`). Only when the server was started with a token
+      (`LEMMM_AUTH_TOKEN`, or a file given by `--auth-token-file`/`LEMMM_AUTH_TOKEN_FILE`): then every
+      operation of this document except `GET /healthz` needs `Authorization: Bearer <token>`; without it
+      the answer is 401 with `WWW-Authenticate: Bearer realm="lemmm"`, with a wrong token the same 401
+      with `WWW-Authenticate: Bearer realm="lemmm", error="invalid_token"`. A server without a token needs
+      none (hence the empty alternative in `security`). CORS preflights never need the token, nor do the
+      answers outside the operations (404, 405 on methods other than GET and HEAD, OPTIONS); `GET` or
+      `HEAD` on a compute path is answered 401 before its 405.
+    * **CORS.** With `--cors-origins a,b` (`LEMMM_CORS_ORIGINS`; `*` for any origin), a request whose
+      `Origin` is allowed gets `Access-Control-Allow-Origin` (the origin, with `Vary: Origin, Accept-Encoding`; or `*`) and
+      `Access-Control-Expose-Headers: X-Request-Id, Retry-After` on its response, whatever the status. A
+      preflight (`OPTIONS` with `Origin` and `Access-Control-Request-Method`, on any path) is answered 204
+      with `Access-Control-Allow-Methods: GET, POST, OPTIONS`, `Access-Control-Allow-Headers:
+      Authorization, Content-Type, X-Request-Id` and `Access-Control-Max-Age: 600`, or 403 from an origin
+      that is not allowed. Other origins get no CORS header. Without `--cors-origins` no origin is allowed.
+    * **Compression.** With `Accept-Encoding: gzip` (or `br`) the `application/json` and `text/plain`
+      responses (the compute results, `/model`, `/healthz`, `/metrics`) are compressed
+      (`Content-Encoding`); problem documents and `/openapi.yaml` are not. Request bodies may be sent with
+      `Content-Encoding: gzip` or `br`; the body limit applies to the decompressed bytes.
+    * **Streaming.** A compute response estimated above 1 MiB (a long trial, or many outputs) is sent with
+      `Transfer-Encoding: chunked` as it is formatted, without `Content-Length`; its status and headers are
+      final (every frame was computed before the first byte is sent).
+    * **Connections.** HTTP/1.1 with keep-alive (at most `--keep-alive-requests`, default 100, requests per
+      connection; idle connections close after `--keep-alive-timeout-s`, default 5 s). After an answer to a
+      request whose body was not read completely (408, 413 with a `Content-Length` over the limit, ...)
+      the server closes the connection. `HEAD` is answered on the GET paths (same headers, no body).
+
+    ## Limits
+    Each limit has a flag and an environment variable (`lemmm-server --help`); the flag wins.
+
+    | limit | default | flag (environment) | answer |
+    |---|---|---|---|
+    | request body (after decompression) | 64 MiB = 67108864 bytes | `--max-body-bytes` (`LEMMM_MAX_BODY_BYTES`) | 413 `Payload too large` |
+    | frames (`time` entries) per request | 100000 | `--max-frames` (`LEMMM_MAX_FRAMES`) | 413 `Too many frames`, pointer `/time` |
+    | JSON values in the body (what a trial of `--max-frames` frames can hold: 21 per frame, plus 4096) | 2104096 | `--max-frames` | 413 `Too many values`, pointer `""` |
+    | request bodies held at once by all connections | 1 GiB = 1073741824 bytes | `--max-inflight-body-bytes` (`LEMMM_MAX_INFLIGHT_BODY_BYTES`) | 503 `Server busy` (`Retry-After: 1`), connection closed |
+    | time for one request: reading its body, queueing and computing | 120 s | `--request-timeout-s` (`LEMMM_REQUEST_TIMEOUT_S`) | 408 while the body arrives, 503 `Request time limit exceeded` (`Retry-After: 5`) once computing |
+    | idle time between two reads of a request | 5 s | `--read-timeout-s` (`LEMMM_READ_TIMEOUT_S`) | 408 |
+    | frame chunks waiting for a worker (a request takes min(frames, 4 × threads, queue capacity) chunks, all or none: an idle server always accepts one) | 4096 | `--queue-capacity` (`LEMMM_QUEUE_CAPACITY`) | 503 `Server busy` (`Retry-After: 1`) |
+    | nesting of arrays and objects (the top-level value is level 1) | 32 levels | (fixed) | 400 `JSON nested too deeply` |
+    | request line (method, target and version) | 8192 bytes | (fixed) | 414 |
+    | a header line | 8192 bytes | (fixed) | 400 `Bad request` |
+    | connections served at once (more wait to be accepted) | 128 | `--connection-threads` (`LEMMM_CONNECTION_THREADS`) | |
+    | requests in flight after SIGTERM | 30 s | `--drain-timeout-s` (`LEMMM_DRAIN_TIMEOUT_S`) | exit status 1 |
+
+    The body limit is checked against `Content-Length` before the body is read, and while a chunked (or
+    compressed) body is read. The request time limit is checked as the body's bytes arrive and between the
+    frames being computed, so a 408 comes at most one read timeout after the limit and a 503 at most one
+    frame's computation after it.
+
+    ## Shutdown
+    On SIGTERM (or SIGINT) the server closes its listening socket at once (new connections are refused),
+    answers `GET /healthz` on kept-alive connections with 503 `{"status": "draining", ...}`, lets every
+    request in flight complete and be written, closes each kept-alive connection after its current
+    request, and exits with status 0. It exits with status 1 if that takes longer than
+    `--drain-timeout-s`, or on a second signal.
 
     ## Errors
     Every error is an RFC 9457 problem document (`application/problem+json`, schema `Problem`) whose
     `errors` lists the offending parts of the request body as JSON pointers (RFC 6901) with a message.
     A request body is validated as a whole before anything is computed, so a 422 lists every problem of
     the trial (at most 50; `detail` gives the total). Nothing is partially computed and silently returned.
+    The checks come in this order: the request line and headers (400, 414); 411 for a POST with neither
+    `Content-Length` nor `Transfer-Encoding` (on any path, before routing); the route (404, 405); the
+    token (401); the body's size, the bodies held at once, and its arrival (413, 503, 408); its
+    Content-Type (415); its JSON (400, nesting 400, 413 values, 413 frames, 422 duplicate keys and numbers
+    beyond double range); the trial (422); the queue and the computation (503).
 
-    * 411: a POST (to any path) with neither `Content-Length` nor `Transfer-Encoding`: refused at once,
-      ahead of every other check (chunked bodies are accepted);
-    * 413: the body, sent with `Content-Length` or chunked, is larger than the server's limit
-      (`--max-body-bytes`, default 16 MiB);
+    * 400: the body is not JSON (`Malformed JSON`, pointer of the place where parsing broke), nests too
+      deeply (`JSON nested too deeply`), or the HTTP request itself is not valid HTTP/1.1 (`Bad request`:
+      an unknown method token, a malformed request line or header);
+    * 401: a token is required and missing or wrong (see Authentication);
+    * 403: a CORS preflight from an origin that is not allowed;
+    * 404: an unknown path (`NotFound`, answered outside the operations);
+    * 405: a method a listed path does not support (for instance `GET /forces`, `DELETE /forces`,
+      `POST /healthz`, `PUT /model`): `MethodNotAllowed`, with `Allow`;
+    * 408: the request body did not arrive within the request time limit, or stalled longer than the read
+      timeout; the connection is closed;
+    * 411: a POST with neither `Content-Length` nor `Transfer-Encoding`: refused at once;
+    * 413: the body is larger than `--max-body-bytes` (`Payload too large`), holds more JSON values than
+      a trial of `--max-frames` frames can (`Too many values`, pointer `""`), or the trial has more frames
+      than `--max-frames` (`Too many frames`, pointer `/time`);
+    * 414: the request line is longer than 8192 bytes;
     * 415: the Content-Type is not `application/json` (parameters such as `charset` are allowed);
-    * 400: the body is not JSON, with the JSON pointer of the place where parsing broke (or the HTTP
-      request itself is malformed);
-    * 422: well-formed JSON that is not a valid trial, including a number beyond the range of double
-      precision (such as `1e400`) and the input limits (see `Trial`);
-    * 404: any other path, **and any method not listed here on a listed path** (for instance `GET /forces`
-      or `DELETE /healthz`): the server answers 404, not 405, with the `NotFound` problem;
-    * 503: the worker queue is full (retry after `Retry-After` seconds);
+    * 422: well-formed JSON that is not a valid trial, including a repeated key, a number beyond the range
+      of double precision (such as `1e400`) and the input limits (see `Trial`);
+    * 503: the worker queue is full, or the request bodies being received would exceed
+      `--max-inflight-body-bytes` (`Server busy`, `Retry-After: 1`), or computing did not finish within the
+      request time limit (`Request time limit exceeded`, `Retry-After: 5`; nothing is returned: split the
+      trial); `GET /healthz` while draining;
     * 500: an unexpected internal error.
 
-    The server also answers `HEAD` on the GET paths (same headers, no body).
+    ## Answers outside the operations
+    Some answers belong to no operation of this document, and are described once in
+    `components/responses`: `NotFound` (404, unknown paths, any method), `MethodNotAllowed` (405, a listed
+    path with a method it does not list; 401 first for `GET`/`HEAD` on a compute path when a token is
+    required), `LengthRequired` (411, a POST to any path), `OptionsAnswer` (204, `OPTIONS` on a listed path,
+    or a CORS preflight on any path), `PreflightForbidden` (403), `BadRequest` (400, a request that is not
+    valid HTTP/1.1) and `UriTooLong` (414); the last two may answer any request.
 servers:
   - url: /
     description: |
       Wherever `lemmm-server` runs (by default on port 8080 of every address; `--port`/`LEMMM_PORT` and
       `--host`/`LEMMM_HOST` change that).
-security: []
+security:
+  - bearerAuth: []
+  - {}
 tags:
   - name: compute
     description: The three stages of the model, computed over the frames of a trial.
   - name: service
-    description: Liveness, the model description and this contract.
+    description: Liveness, the model description, metrics and this contract.
 
 paths:
   /geometry:
@@ -95,13 +184,31 @@ paths:
                 $ref: '#/components/examples/GeometryTrialDegrees'
       responses:
         '200':
-          description: The geometry of the 43 muscles, one value per frame.
+          description: The geometry of the 43 muscles, one value per frame (streamed above 1 MiB).
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Content-Encoding:
+              $ref: '#/components/headers/Content-Encoding'
+            Access-Control-Allow-Origin:
+              $ref: '#/components/headers/Access-Control-Allow-Origin'
+            Access-Control-Expose-Headers:
+              $ref: '#/components/headers/Access-Control-Expose-Headers'
+            Vary:
+              $ref: '#/components/headers/Vary'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/GeometryResponse'
+              examples:
+                one_frame:
+                  $ref: '#/components/examples/GeometryResponseOneFrame'
         '400':
           $ref: '#/components/responses/MalformedJson'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -113,7 +220,7 @@ paths:
         '500':
           $ref: '#/components/responses/InternalError'
         '503':
-          $ref: '#/components/responses/ServerBusy'
+          $ref: '#/components/responses/ServiceUnavailable'
   /muscle-state:
     post:
       tags: [compute]
@@ -137,13 +244,31 @@ paths:
                 $ref: '#/components/examples/MuscleStateTrialFilm'
       responses:
         '200':
-          description: The state of the 43 muscles, one value per frame.
+          description: The state of the 43 muscles, one value per frame (streamed above 1 MiB).
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Content-Encoding:
+              $ref: '#/components/headers/Content-Encoding'
+            Access-Control-Allow-Origin:
+              $ref: '#/components/headers/Access-Control-Allow-Origin'
+            Access-Control-Expose-Headers:
+              $ref: '#/components/headers/Access-Control-Expose-Headers'
+            Vary:
+              $ref: '#/components/headers/Vary'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/MuscleStateResponse'
+              examples:
+                one_frame:
+                  $ref: '#/components/examples/MuscleStateResponseOneFrame'
         '400':
           $ref: '#/components/responses/MalformedJson'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -155,7 +280,7 @@ paths:
         '500':
           $ref: '#/components/responses/InternalError'
         '503':
-          $ref: '#/components/responses/ServerBusy'
+          $ref: '#/components/responses/ServiceUnavailable'
   /forces:
     post:
       tags: [compute]
@@ -167,7 +292,9 @@ paths:
         coordinate q whose torque the trial gives. `torques` is required, with at least one coordinate.
         `outputs` may select any of the fifteen quantities; **the default is `dynamic_force`, `force`
         and `activation`** (not all fifteen). Per-frame solver results are in `frames`; an infeasible frame
-        is reported as such (status `infeasible`, warning `infeasible_frames`), never silently.
+        is reported as such (status `infeasible`, warning `infeasible_frames`), never silently. With
+        `options.solver` `ipopt` the frames of all requests are solved one at a time (the solver is not
+        thread-safe), which makes long trials slow (tens of ms per frame): mind the request time limit.
       requestBody:
         required: true
         content:
@@ -181,13 +308,31 @@ paths:
                 $ref: '#/components/examples/ForcesTrialOptions'
       responses:
         '200':
-          description: Muscle forces and per-frame solver results.
+          description: Muscle forces and per-frame solver results (streamed above 1 MiB).
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Content-Encoding:
+              $ref: '#/components/headers/Content-Encoding'
+            Access-Control-Allow-Origin:
+              $ref: '#/components/headers/Access-Control-Allow-Origin'
+            Access-Control-Expose-Headers:
+              $ref: '#/components/headers/Access-Control-Expose-Headers'
+            Vary:
+              $ref: '#/components/headers/Vary'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ForcesResponse'
+              examples:
+                one_frame:
+                  $ref: '#/components/examples/ForcesResponseOneFrame'
         '400':
           $ref: '#/components/responses/MalformedJson'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -199,22 +344,59 @@ paths:
         '500':
           $ref: '#/components/responses/InternalError'
         '503':
-          $ref: '#/components/responses/ServerBusy'
+          $ref: '#/components/responses/ServiceUnavailable'
   /healthz:
     get:
       tags: [service]
       operationId: getHealth
       summary: Liveness
-      description: Answers as soon as the server listens; the model is loaded before that.
+      description: |
+        Answers as soon as the server listens (the model is loaded before that): 200 while it serves, 503
+        once it drains after SIGTERM (only kept-alive connections still reach it then, since new
+        connections are refused). Never needs a token, whatever the server's configuration.
+      security: []
       responses:
         '200':
           description: The server is up.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Content-Encoding:
+              $ref: '#/components/headers/Content-Encoding'
+            Access-Control-Allow-Origin:
+              $ref: '#/components/headers/Access-Control-Allow-Origin'
+            Access-Control-Expose-Headers:
+              $ref: '#/components/headers/Access-Control-Expose-Headers'
+            Vary:
+              $ref: '#/components/headers/Vary'
           content:
             application/json:
               schema:
-                $ref: '#/components/schemas/Health'
+                $ref: '#/components/schemas/HealthOk'
               example:
                 status: ok
+                model: LEMMM
+                muscles: 43
+                threads: 2
+        '503':
+          description: 'The server is draining after SIGTERM (or SIGINT): requests in flight complete, new connections are refused.'
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Content-Encoding:
+              $ref: '#/components/headers/Content-Encoding'
+            Access-Control-Allow-Origin:
+              $ref: '#/components/headers/Access-Control-Allow-Origin'
+            Access-Control-Expose-Headers:
+              $ref: '#/components/headers/Access-Control-Expose-Headers'
+            Vary:
+              $ref: '#/components/headers/Vary'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/HealthDraining'
+              example:
+                status: draining
                 model: LEMMM
                 muscles: 43
                 threads: 2
@@ -227,10 +409,103 @@ paths:
       responses:
         '200':
           description: The model.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Content-Encoding:
+              $ref: '#/components/headers/Content-Encoding'
+            Access-Control-Allow-Origin:
+              $ref: '#/components/headers/Access-Control-Allow-Origin'
+            Access-Control-Expose-Headers:
+              $ref: '#/components/headers/Access-Control-Expose-Headers'
+            Vary:
+              $ref: '#/components/headers/Vary'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ModelDescription'
+              examples:
+                bundled_model:
+                  $ref: '#/components/examples/BundledModel'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+  /metrics:
+    get:
+      tags: [service]
+      operationId: getMetrics
+      summary: Prometheus metrics
+      description: |
+        The server's counters and gauges in the Prometheus text exposition format 0.0.4, one `# HELP` and
+        one `# TYPE` line per family:
+
+        | family | type | labels | unit |
+        |---|---|---|---|
+        | `lemmm_http_requests_total` | counter | `route`, `status` | requests |
+        | `lemmm_http_request_duration_seconds` | histogram (`le` 0.0005 to 120, `+Inf`) | `route` | s, from the request's first byte parsed to its response written |
+        | `lemmm_frames_computed_total` | counter | `route` | frames of successful requests |
+        | `lemmm_frames_processed_total` | counter | | frames, counted as each finishes (progress of long requests) |
+        | `lemmm_solver_frames_total` | counter | `status` (`optimal`, `infeasible`, `iteration_limit`, `solver_failure`) | frames of `/forces` |
+        | `lemmm_request_body_bytes_in_flight` | gauge | | bytes of request bodies held now, across connections |
+        | `lemmm_http_requests_in_flight` | gauge | | requests (this one included) |
+        | `lemmm_worker_queue_depth` | gauge | | frame chunks waiting |
+        | `lemmm_worker_queue_capacity` | gauge | | frame chunks (`--queue-capacity`) |
+        | `lemmm_worker_threads` | gauge | | threads (`--threads`) |
+        | `lemmm_worker_busy` | gauge | | workers computing now |
+        | `lemmm_worker_busy_seconds_total` | counter | | s of worker time spent computing |
+        | `lemmm_worker_utilization` | gauge | | 1, busy fraction of worker time since start |
+        | `lemmm_draining` | gauge | | 1 once SIGTERM was received, else 0 |
+        | `process_resident_memory_bytes` | gauge | | bytes (VmRSS) |
+        | `lemmm_process_peak_resident_memory_bytes` | gauge | | bytes (VmHWM) |
+        | `process_start_time_seconds` | gauge | | s since the Unix epoch |
+
+        `route` is one of the paths of this document, or `other` for any other path (never the raw path,
+        so the label set is bounded); `status` is the HTTP status code answered. A histogram's `_bucket`
+        series are cumulative and its `le="+Inf"` bucket equals its `_count`.
+      responses:
+        '200':
+          description: The metrics, as text.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Content-Encoding:
+              $ref: '#/components/headers/Content-Encoding'
+            Access-Control-Allow-Origin:
+              $ref: '#/components/headers/Access-Control-Allow-Origin'
+            Access-Control-Expose-Headers:
+              $ref: '#/components/headers/Access-Control-Expose-Headers'
+            Vary:
+              $ref: '#/components/headers/Vary'
+          content:
+            text/plain:
+              schema:
+                description: 'Prometheus text format 0.0.4 (`Content-Type: text/plain; version=0.0.4; charset=utf-8`).'
+                type: string
+                pattern: '^# HELP lemmm_http_requests_total '
+              example: |
+                # HELP lemmm_http_requests_total HTTP requests answered, by route and status code.
+                # TYPE lemmm_http_requests_total counter
+                lemmm_http_requests_total{route="/forces",status="200"} 12
+                lemmm_http_requests_total{route="/healthz",status="200"} 3
+                # HELP lemmm_http_request_duration_seconds Time from the request's first byte being parsed to its response being written, by route.
+                # TYPE lemmm_http_request_duration_seconds histogram
+                lemmm_http_request_duration_seconds_bucket{route="/forces",le="0.0005"} 0
+                lemmm_http_request_duration_seconds_bucket{route="/forces",le="0.01"} 3
+                lemmm_http_request_duration_seconds_bucket{route="/forces",le="0.1"} 12
+                lemmm_http_request_duration_seconds_bucket{route="/forces",le="120"} 12
+                lemmm_http_request_duration_seconds_bucket{route="/forces",le="+Inf"} 12
+                lemmm_http_request_duration_seconds_sum{route="/forces"} 0.412
+                lemmm_http_request_duration_seconds_count{route="/forces"} 12
+                # HELP lemmm_frames_computed_total Frames computed for successful requests, by route.
+                # TYPE lemmm_frames_computed_total counter
+                lemmm_frames_computed_total{route="/forces"} 828
+                # HELP lemmm_worker_queue_capacity Frame chunks the queue holds before requests are refused with 503.
+                # TYPE lemmm_worker_queue_capacity gauge
+                lemmm_worker_queue_capacity 4096
+                # HELP lemmm_draining 1 once SIGTERM was received and the server is draining.
+                # TYPE lemmm_draining gauge
+                lemmm_draining 0
+        '401':
+          $ref: '#/components/responses/Unauthorized'
   /openapi.yaml:
     get:
       tags: [service]
@@ -239,11 +514,28 @@ paths:
       description: The OpenAPI document, embedded in the server at build time from `api/openapi.yaml`.
       responses:
         '200':
-          description: The OpenAPI 3.1 document, as YAML.
+          description: The OpenAPI 3.1 document, as YAML (never compressed).
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Access-Control-Allow-Origin:
+              $ref: '#/components/headers/Access-Control-Allow-Origin'
+            Access-Control-Expose-Headers:
+              $ref: '#/components/headers/Access-Control-Expose-Headers'
+            Vary:
+              $ref: '#/components/headers/Vary'
           content:
             application/yaml:
               schema:
                 type: string
+                pattern: '^openapi: 3\.1\.'
+              example: |
+                openapi: 3.1.0
+                info:
+                  title: lemmm HTTP API
+                  ...
+        '401':
+          $ref: '#/components/responses/Unauthorized'
 
 components:
   schemas:
@@ -389,7 +681,7 @@ components:
           enum: [activation, stress, minmax]
           default: activation
         exponent:
-          description: The exponent p.
+          description: The exponent p (1).
           type: number
           minimum: 1
           maximum: 10
@@ -469,7 +761,8 @@ components:
         time:
           description: |
             Times of the frames (s), strictly increasing, at least one; each of magnitude at most 1e6 s, and
-            consecutive times at least 1e-6 s apart.
+            consecutive times at least 1e-6 s apart. At most `--max-frames` entries (default 100000): a longer
+            `time` is a 413 `Too many frames` at `/time`, before anything else of the trial is checked.
           type: array
           minItems: 1
           items:
@@ -571,7 +864,7 @@ components:
           description: The model's name (`LEMMM`).
           type: string
         muscles:
-          description: Number of muscles.
+          description: Number of muscles (1).
           type: integer
           const: 43
     ResponseUnits:
@@ -906,7 +1199,7 @@ components:
           description: The criterion's value (1), including reserve terms.
           $ref: '#/components/schemas/Series'
         iterations:
-          description: Solver iterations.
+          description: Solver iterations (1).
           type: array
           minItems: 1
           items:
@@ -1044,23 +1337,40 @@ components:
 
     # ------------------------------------------------------------------ service
     Health:
+      description: Liveness of the server and what it serves.
       type: object
       additionalProperties: false
       required: [status, model, muscles, threads]
       properties:
         status:
-          const: ok
+          description: '`ok` while the server serves, `draining` once it stops after SIGTERM.'
+          type: string
+          enum: [ok, draining]
         model:
           description: The loaded model's name.
           type: string
         muscles:
-          description: Number of muscles of the model.
+          description: Number of muscles of the model (1).
           type: integer
           const: 43
         threads:
-          description: Worker threads computing frames (`--threads`).
+          description: Worker threads computing frames (`--threads`; 1).
           type: integer
           minimum: 1
+    HealthOk:
+      description: The answer of `GET /healthz` while the server serves (200).
+      allOf:
+        - $ref: '#/components/schemas/Health'
+        - properties:
+            status:
+              const: ok
+    HealthDraining:
+      description: The answer of `GET /healthz` while the server drains (503).
+      allOf:
+        - $ref: '#/components/schemas/Health'
+        - properties:
+            status:
+              const: draining
     ModelCoordinate:
       type: object
       additionalProperties: false
@@ -1115,7 +1425,7 @@ components:
           items:
             $ref: '#/components/schemas/CoordinateId'
         path_points:
-          description: Number of path points (including conditional wrapping points).
+          description: Number of path points (1), including conditional wrapping points.
           type: integer
           minimum: 2
     ModelDescription:
@@ -1188,13 +1498,40 @@ components:
           items:
             $ref: '#/components/schemas/ProblemItem'
     Problem400:
+      description: |
+        `Malformed JSON` (one error: where parsing broke), `JSON nested too deeply` (one error: where the
+        33rd level opens) or `Bad request` (the HTTP request itself; no error, no body pointer).
       allOf:
         - $ref: '#/components/schemas/Problem'
         - properties:
             status:
               const: 400
+            title:
+              enum: [Malformed JSON, JSON nested too deeply, Bad request]
             errors:
               maxItems: 1
+    Problem401:
+      allOf:
+        - $ref: '#/components/schemas/Problem'
+        - required: [detail]
+          properties:
+            status:
+              const: 401
+            title:
+              const: Unauthorized
+            errors:
+              maxItems: 0
+    Problem403:
+      allOf:
+        - $ref: '#/components/schemas/Problem'
+        - required: [detail]
+          properties:
+            status:
+              const: 403
+            title:
+              const: Origin not allowed
+            errors:
+              maxItems: 0
     Problem404:
       allOf:
         - $ref: '#/components/schemas/Problem'
@@ -1204,6 +1541,28 @@ components:
               const: 404
             title:
               const: Not found
+            errors:
+              maxItems: 0
+    Problem405:
+      allOf:
+        - $ref: '#/components/schemas/Problem'
+        - required: [detail]
+          properties:
+            status:
+              const: 405
+            title:
+              const: Method not allowed
+            errors:
+              maxItems: 0
+    Problem408:
+      allOf:
+        - $ref: '#/components/schemas/Problem'
+        - required: [detail]
+          properties:
+            status:
+              const: 408
+            title:
+              const: Request timeout
             errors:
               maxItems: 0
     Problem411:
@@ -1218,6 +1577,9 @@ components:
             errors:
               maxItems: 0
     Problem413:
+      description: |
+        `Payload too large` (no error), `Too many values` (one error, at `""`) or `Too many frames` (one
+        error, at `/time`).
       allOf:
         - $ref: '#/components/schemas/Problem'
         - required: [detail]
@@ -1225,7 +1587,49 @@ components:
             status:
               const: 413
             title:
-              const: Payload too large
+              enum: [Payload too large, Too many values, Too many frames]
+          if:
+            required: [title]
+            properties:
+              title:
+                const: Payload too large
+          then:
+            properties:
+              errors:
+                maxItems: 0
+          else:
+            properties:
+              errors:
+                minItems: 1
+                maxItems: 1
+            if:
+              required: [title]
+              properties:
+                title:
+                  const: Too many frames
+            then:
+              properties:
+                errors:
+                  items:
+                    properties:
+                      pointer:
+                        const: /time
+            else:
+              properties:
+                errors:
+                  items:
+                    properties:
+                      pointer:
+                        const: ''
+    Problem414:
+      allOf:
+        - $ref: '#/components/schemas/Problem'
+        - required: [detail]
+          properties:
+            status:
+              const: 414
+            title:
+              const: URI too long
             errors:
               maxItems: 0
     Problem415:
@@ -1260,6 +1664,7 @@ components:
             errors:
               maxItems: 0
     Problem503:
+      description: '`Server busy` (the worker queue is full) or `Request time limit exceeded` (computing took too long).'
       allOf:
         - $ref: '#/components/schemas/Problem'
         - required: [detail]
@@ -1267,9 +1672,98 @@ components:
             status:
               const: 503
             title:
-              const: Server busy
+              enum: [Server busy, Request time limit exceeded]
             errors:
               maxItems: 0
+
+  securitySchemes:
+    bearerAuth:
+      type: http
+      scheme: bearer
+      description: |
+        Applies only when the server was started with a token (`LEMMM_AUTH_TOKEN`, or `--auth-token-file`
+        / `LEMMM_AUTH_TOKEN_FILE` naming a file that holds it; trailing whitespace is ignored). Send
+        `Authorization: Bearer <token>` on every request except `GET /healthz` and CORS preflights. The
+        token is opaque to clients and compared in constant time. A server started without a token
+        requires nothing.
+
+  headers:
+    X-Request-Id:
+      description: |
+        The request's id: the client's own `X-Request-Id` when it matches `^[A-Za-z0-9._:-]{1,128}$`,
+        otherwise a random UUID (version 4) made by the server. Also in the server's log line of the
+        request.
+      required: true
+      schema:
+        type: string
+        pattern: '^[A-Za-z0-9._:-]{1,128}$'
+    Retry-After:
+      description: 'Seconds to wait before retrying (s): 1 when the queue was full, 5 after the request time limit.'
+      required: true
+      schema:
+        type: integer
+        minimum: 1
+    WWW-Authenticate:
+      description: '`Bearer realm="lemmm"`, with `, error="invalid_token"` when a token was sent but is not the right one.'
+      required: true
+      schema:
+        type: string
+        enum: ['Bearer realm="lemmm"', 'Bearer realm="lemmm", error="invalid_token"']
+    Allow:
+      description: The methods the path supports.
+      required: true
+      schema:
+        type: string
+        enum: ['POST, OPTIONS', 'GET, HEAD, OPTIONS']
+    Connection-Close:
+      description: '`close`: the server closes the connection after this answer (the request was not read completely).'
+      required: true
+      schema:
+        type: string
+        pattern: '(^|,) *close *(,|$)'
+    Content-Encoding:
+      description: '`gzip` or `br` when the request''s `Accept-Encoding` allowed it (the body is compressed; `Content-Length`, if any, counts compressed bytes).'
+      schema:
+        type: string
+        enum: [gzip, br]
+    Access-Control-Allow-Origin:
+      description: 'Only for a request whose `Origin` is allowed (`--cors-origins`): that origin, or `*` when every origin is.'
+      schema:
+        type: string
+        minLength: 1
+    Access-Control-Expose-Headers:
+      description: 'Only with `Access-Control-Allow-Origin`: the response headers a browser script may read.'
+      schema:
+        type: string
+        const: X-Request-Id, Retry-After
+    Vary:
+      description: |
+        On every response: `Accept-Encoding` (responses may be compressed), and `Origin, Accept-Encoding`
+        when the server has a list of CORS origins (not `*`), since `Access-Control-Allow-Origin` then
+        names the request's origin.
+      schema:
+        type: string
+        enum: [Accept-Encoding, 'Origin, Accept-Encoding']
+    Access-Control-Allow-Methods:
+      description: Preflights only.
+      schema:
+        type: string
+        const: GET, POST, OPTIONS
+    Access-Control-Allow-Headers:
+      description: Preflights only.
+      schema:
+        type: string
+        const: Authorization, Content-Type, X-Request-Id
+    Access-Control-Max-Age:
+      description: Preflights only; how long (s) a browser may cache the preflight's answer.
+      schema:
+        type: integer
+        const: 600
+    Allow-Optional:
+      description: '`OPTIONS` without preflight headers only: the methods the path supports.'
+      schema:
+        type: string
+        enum: ['POST, OPTIONS', 'GET, HEAD, OPTIONS']
 
   responses:
     MalformedJson:
@@ -1279,9 +1773,25 @@ components:
         line and column). Within an array that is the element being read (`{"time": [0.0, ` → `/time/1`;
         `NaN` as the second value of `coordinates.knee_angle` → `/coordinates/knee_angle/1`), within an
         object the member whose key was read last; `""` when the body is not JSON at all (`not json`, an
-        empty body) or has something after a complete JSON value. Also answered, with title
-        `HTTP error 400`, no `detail` and no errors, when the HTTP request itself is malformed (for instance
-        a body shorter than its Content-Length, answered after the server's 5 s read timeout).
+        empty body) or has something after a complete JSON value. `NaN`, `Infinity`, `-Infinity`, bytes
+        that are not UTF-8 (in a string or a key), unescaped control characters and comments are all
+        malformed JSON.
+
+        Title `JSON nested too deeply`: arrays and objects nest more than 32 levels deep (the top-level
+        value is level 1); one error, at the value that opens level 33 (`[` repeated 100000 times →
+        `/0/0/.../0` with 32 tokens). Refused before anything else is done with the body.
+
+        Title `Bad request` (no errors): the HTTP request itself is not valid HTTP/1.1 (an unknown method
+        token, a malformed request line, a header line over 8192 bytes).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Expose-Headers:
+          $ref: '#/components/headers/Access-Control-Expose-Headers'
+        Vary:
+          $ref: '#/components/headers/Vary'
       content:
         application/problem+json:
           schema:
@@ -1289,12 +1799,191 @@ components:
           examples:
             truncated_body:
               $ref: '#/components/examples/MalformedJsonProblem'
+            nested_too_deeply:
+              $ref: '#/components/examples/NestedTooDeeplyProblem'
+    BadRequest:
+      description: |
+        Answered outside the operations, to any request that is not valid HTTP/1.1: an unknown or
+        lower-case method token (`FOO / HTTP/1.1`), a request line without a version or with another one,
+        a NUL byte in the request line, a header line over 8192 bytes, bytes that are no request at all.
+        Title `Bad request`, no errors.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem400'
+          example:
+            type: about:blank
+            title: Bad request
+            status: 400
+            detail: the request is not valid HTTP/1.1
+            errors: []
+    Unauthorized:
+      description: |
+        The server requires a bearer token (see the security scheme `bearerAuth`) and the request has none
+        (`WWW-Authenticate: Bearer realm="lemmm"`) or a wrong one (`..., error="invalid_token"`). Nothing
+        was computed; a compute request's body is read and discarded.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        WWW-Authenticate:
+          $ref: '#/components/headers/WWW-Authenticate'
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Expose-Headers:
+          $ref: '#/components/headers/Access-Control-Expose-Headers'
+        Vary:
+          $ref: '#/components/headers/Vary'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem401'
+          examples:
+            no_token:
+              summary: No Authorization header
+              value:
+                type: about:blank
+                title: Unauthorized
+                status: 401
+                detail: 'this server requires "Authorization: Bearer <token>" on every route but /healthz'
+                errors: []
+            wrong_token:
+              summary: A token that is not the server's
+              value:
+                type: about:blank
+                title: Unauthorized
+                status: 401
+                detail: the bearer token is not valid for this server
+                errors: []
+    PreflightForbidden:
+      description: |
+        Answered outside the operations: a CORS preflight (`OPTIONS` with `Origin` and
+        `Access-Control-Request-Method`, on any path) from an origin that `--cors-origins` does not allow
+        (every origin, when the server has no `--cors-origins`). No CORS header.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem403'
+          example:
+            type: about:blank
+            title: Origin not allowed
+            status: 403
+            detail: cross-origin requests from https://elsewhere.example are not allowed (--cors-origins)
+            errors: []
+    OptionsAnswer:
+      description: |
+        Answered outside the operations, with no body: `OPTIONS` on a path of this document without
+        preflight headers (`Allow` lists its methods), or a CORS preflight from an allowed origin, on any
+        path (`Access-Control-Allow-Origin`, `-Methods`, `-Headers`, `-Max-Age`). Needs no token.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Allow:
+          $ref: '#/components/headers/Allow-Optional'
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Expose-Headers:
+          $ref: '#/components/headers/Access-Control-Expose-Headers'
+        Vary:
+          $ref: '#/components/headers/Vary'
+        Access-Control-Allow-Methods:
+          $ref: '#/components/headers/Access-Control-Allow-Methods'
+        Access-Control-Allow-Headers:
+          $ref: '#/components/headers/Access-Control-Allow-Headers'
+        Access-Control-Max-Age:
+          $ref: '#/components/headers/Access-Control-Max-Age'
+    NotFound:
+      description: |
+        Answered outside the operations: no resource at this path (any method but a CORS preflight). A
+        body sent to an unknown path is read and discarded. (A POST with neither Content-Length nor
+        Transfer-Encoding is answered `LengthRequired` before routing, even on an unknown path.)
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Expose-Headers:
+          $ref: '#/components/headers/Access-Control-Expose-Headers'
+        Vary:
+          $ref: '#/components/headers/Vary'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem404'
+          examples:
+            unknown_path:
+              $ref: '#/components/examples/NotFoundProblem'
+    MethodNotAllowed:
+      description: |
+        Answered outside the operations: a path of this document with a method it does not list (`GET`
+        or `DELETE /forces`, `POST /healthz`, `PUT /model`, ...). `Allow` says which methods the path
+        takes: `POST, OPTIONS` on the compute paths, `GET, HEAD, OPTIONS` on the others. A body sent with
+        the request is read and discarded. When the server requires a token, `GET` and `HEAD` on a compute
+        path without it are answered `Unauthorized` instead.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Allow:
+          $ref: '#/components/headers/Allow'
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Expose-Headers:
+          $ref: '#/components/headers/Access-Control-Expose-Headers'
+        Vary:
+          $ref: '#/components/headers/Vary'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem405'
+          examples:
+            get_forces:
+              $ref: '#/components/examples/MethodNotAllowedProblem'
+    RequestTimeout:
+      description: |
+        The body did not arrive completely within the request time limit (`--request-timeout-s`, default
+        120 s, counted from the request's first byte) or stalled for longer than the read timeout
+        (`--read-timeout-s`, default 5 s) between two reads. The connection is closed after the answer.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Connection:
+          $ref: '#/components/headers/Connection-Close'
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Expose-Headers:
+          $ref: '#/components/headers/Access-Control-Expose-Headers'
+        Vary:
+          $ref: '#/components/headers/Vary'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem408'
+          example:
+            type: about:blank
+            title: Request timeout
+            status: 408
+            detail: 'the request body did not arrive in time: the server allows 120 s per request (--request-timeout-s) and 5 s between two reads (--read-timeout-s)'
+            errors: []
     LengthRequired:
       description: |
-        A POST with neither `Content-Length` nor `Transfer-Encoding`: the server cannot tell where its body
-        ends and refuses it at once, before any other check (Content-Type, size limit, and even the path: a
-        POST to an unknown path is answered 411 too). Chunked bodies are accepted and read under the same
-        size limit.
+        Answered to a POST on any path (so also outside the operations) with neither `Content-Length` nor
+        `Transfer-Encoding`: the server cannot tell where its body ends and refuses it at once, before any
+        other check (Content-Type, size limit, token, and even the path). Chunked bodies are accepted and
+        read under the same size limit.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Expose-Headers:
+          $ref: '#/components/headers/Access-Control-Expose-Headers'
+        Vary:
+          $ref: '#/components/headers/Vary'
       content:
         application/problem+json:
           schema:
@@ -1306,24 +1995,108 @@ components:
             detail: send the trial with a Content-Length header
             errors: []
     PayloadTooLarge:
-      description: The body is larger than the server's limit (`--max-body-bytes`).
+      description: |
+        Title `Payload too large`: the body (its `Content-Length`, or the bytes of a chunked or compressed
+        body as they are read) exceeds `--max-body-bytes` (default 64 MiB); the connection is closed when
+        the body was not read to its end. Title `Too many values`: the body holds more JSON values (numbers,
+        strings, arrays, objects, ...) than a trial of `--max-frames` frames can, 21 per frame plus 4096
+        (2104096 by default), one error at `""`; found while parsing, so that a body of many tiny values
+        cannot grow into a document many times its size. Title `Too many frames`: `time` has more entries
+        than `--max-frames` (default 100000), one error at `/time`; checked once the body is parsed, before
+        the trial is validated.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Expose-Headers:
+          $ref: '#/components/headers/Access-Control-Expose-Headers'
+        Vary:
+          $ref: '#/components/headers/Vary'
       content:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem413'
+          examples:
+            body_too_large:
+              summary: A body over the limit of a server started with --max-body-bytes 4194304
+              value:
+                type: about:blank
+                title: Payload too large
+                status: 413
+                detail: the request body exceeds the server's limit of 4194304 bytes (--max-body-bytes); split the trial into shorter pieces
+                errors: []
+            too_many_frames:
+              summary: A trial of 1000000 frames
+              value:
+                type: about:blank
+                title: Too many frames
+                status: 413
+                detail: The trial has 1000000 frames; this server computes at most 100000 per request (--max-frames). Split the trial into shorter pieces.
+                errors:
+                  - pointer: /time
+                    message: has 1000000 frames, above the limit of 100000
+            too_many_values:
+              summary: 30000 numbers in a body sent to a server started with --max-frames 1000
+              value:
+                type: about:blank
+                title: Too many values
+                status: 413
+                detail: The request body holds more than 25096 JSON values, more than a trial of 1000 frames (--max-frames) can hold. Split the trial into shorter pieces.
+                errors:
+                  - pointer: ''
+                    message: more than 25096 values
+    UriTooLong:
+      description: |
+        Answered outside the operations, to any request whose request line (method, target and version)
+        is longer than 8192 bytes.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem414'
+          example:
+            type: about:blank
+            title: URI too long
+            status: 414
+            detail: the request target is longer than the server accepts
+            errors: []
     UnsupportedMediaType:
       description: The Content-Type is not `application/json` (missing, `text/plain`, ...).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Expose-Headers:
+          $ref: '#/components/headers/Access-Control-Expose-Headers'
+        Vary:
+          $ref: '#/components/headers/Vary'
       content:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem415'
+          examples:
+            text_plain:
+              $ref: '#/components/examples/UnsupportedMediaTypeProblem'
     InvalidTrial:
       description: |
         Well-formed JSON that is not a valid trial for this endpoint; `errors` lists every problem (at
         most 50), each with the JSON pointer of the offending value (`""` when the body is not an object).
-        A number beyond the range of double precision (`1e400`) is the one exception: parsing stops there,
-        so it is the only error listed (`detail`: "a number in the body is beyond the range of double
-        precision").
+        Two refusals come before the trial is validated and are listed alone: a key repeated in an object
+        (each repetition, at its pointer; `detail` says so), and a number beyond the range of double
+        precision (`1e400`; each such number, `detail`: "... beyond the range of double precision").
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Expose-Headers:
+          $ref: '#/components/headers/Access-Control-Expose-Headers'
+        Vary:
+          $ref: '#/components/headers/Vary'
       content:
         application/problem+json:
           schema:
@@ -1331,40 +2104,69 @@ components:
           examples:
             several_problems:
               $ref: '#/components/examples/InvalidTrialProblem'
-    NotFound:
+            duplicate_key:
+              $ref: '#/components/examples/DuplicateKeyProblem'
+    ServiceUnavailable:
       description: |
-        No resource: an unknown path, or a method the path does not support (the server answers 404, not
-        405). Not listed under each operation, since the server answers it outside them. A body sent to an
-        unknown path is read and discarded. (A POST with neither Content-Length nor Transfer-Encoding is
-        answered `LengthRequired` before routing, even on an unknown path.)
-      content:
-        application/problem+json:
-          schema:
-            $ref: '#/components/schemas/Problem404'
-          example:
-            type: about:blank
-            title: Not found
-            status: 404
-            detail: no resource at /forces (see GET /openapi.yaml)
-            errors: []
-    ServerBusy:
-      description: The worker queue is full; nothing was computed.
+        Title `Server busy` (`Retry-After: 1`): the worker queue is full, or the request bodies being
+        received by all connections would exceed `--max-inflight-body-bytes` (default 1 GiB; checked
+        against `Content-Length`, or as a chunked body arrives; the connection is then closed); nothing was
+        computed. Title `Request time limit exceeded` (`Retry-After: 5`): computing the frames did not
+        finish within the request time limit (`--request-timeout-s`, default 120 s); `detail` says how many
+        frames were done, none is returned: split the trial into shorter pieces.
       headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
         Retry-After:
-          description: Seconds to wait before retrying.
-          schema:
-            type: integer
-            minimum: 1
+          $ref: '#/components/headers/Retry-After'
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Expose-Headers:
+          $ref: '#/components/headers/Access-Control-Expose-Headers'
+        Vary:
+          $ref: '#/components/headers/Vary'
       content:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem503'
+          examples:
+            queue_full:
+              summary: The worker queue is full
+              value:
+                type: about:blank
+                title: Server busy
+                status: 503
+                detail: the worker queue is full; retry shortly
+                errors: []
+            time_limit:
+              summary: A 276-frame ipopt trial on a server started with --request-timeout-s 0.3
+              value:
+                type: about:blank
+                title: Request time limit exceeded
+                status: 503
+                detail: 8 of 276 frames were computed within the server's limit of 0.3 s per request (--request-timeout-s); split the trial into shorter pieces
+                errors: []
     InternalError:
       description: An unexpected internal error (`detail` gives the exception's message).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Expose-Headers:
+          $ref: '#/components/headers/Access-Control-Expose-Headers'
+        Vary:
+          $ref: '#/components/headers/Vary'
       content:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem500'
+          example:
+            type: about:blank
+            title: Internal server error
+            status: 500
+            detail: non-finite result at frame 12; please report the trial
+            errors: []
 
   examples:
     GeometryTrialDegrees:
@@ -1484,3 +2286,409 @@ components:
         errors:
           - pointer: /time/1
             message: 'not valid JSON here: [json.exception.parse_error.101] parse error at line 1, column 16: syntax error while parsing value - unexpected end of input; expected ''['', ''{'', or a literal'
+    NestedTooDeeplyProblem:
+      summary: "Arrays nested 33 levels deep (the body itself counting as level 1)"
+      description: |
+        The answer of `POST /forces` to `x-request.text`: `options` (level 2) holds 32 nested arrays, and the
+        last of them opens level 33.
+      x-request:
+        method: "POST"
+        path: "/forces"
+        text: "{\"time\": [0], \"options\": [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]}"
+      value:
+        type: "about:blank"
+        title: "JSON nested too deeply"
+        status: 400
+        detail: "The request body nests arrays or objects more than 32 deep; a trial nests at most 4 deep."
+        errors: [{"pointer": "/options/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0", "message": "nesting deeper than 32 levels starts here"}]
+    DuplicateKeyProblem:
+      summary: "A coordinate given twice"
+      description: |
+        The answer of `POST /forces` to `x-request.text`, which gives `knee_angle` twice in `coordinates`.
+      x-request:
+        method: "POST"
+        path: "/forces"
+        text: "{\"time\": [0], \"coordinates\": {\"knee_angle\": [-0.5], \"knee_angle\": [-0.6]}, \"torques\": {\"knee_angle\": [5]}}"
+      value:
+        type: "about:blank"
+        title: "The trial is not valid"
+        status: 422
+        detail: "The request body repeats a key in an object; which value was meant is ambiguous (RFC 8259 section 4)."
+        errors: [{"pointer": "/coordinates/knee_angle", "message": "duplicate key: this key appears earlier in the same object"}]
+    NotFoundProblem:
+      summary: "An unknown path"
+      description: |
+        The answer to `GET /nope`.
+      x-request:
+        method: "GET"
+        path: "/nope"
+      value:
+        type: "about:blank"
+        title: "Not found"
+        status: 404
+        detail: "no resource at /nope (see GET /openapi.yaml)"
+        errors: []
+    MethodNotAllowedProblem:
+      summary: "GET on a compute path"
+      description: |
+        The answer to `GET /forces` (with `Allow: POST, OPTIONS`).
+      x-request:
+        method: "GET"
+        path: "/forces"
+      value:
+        type: "about:blank"
+        title: "Method not allowed"
+        status: 405
+        detail: "GET is not supported on /forces; POST a trial"
+        errors: []
+    UnsupportedMediaTypeProblem:
+      summary: "A trial sent as text/plain"
+      description: |
+        The answer of `POST /geometry` to a trial sent with `Content-Type: text/plain`.
+      x-request:
+        method: "POST"
+        path: "/geometry"
+        contentType: "text/plain"
+        text: "{\"time\": [0]}"
+      value:
+        type: "about:blank"
+        title: "Unsupported media type"
+        status: 415
+        detail: "POST /geometry takes a JSON trial: send Content-Type: application/json (got \"text/plain\")"
+        errors: []
+    GeometryResponseOneFrame:
+      summary: "POST /geometry: one frame, `mt_length` only"
+      description: |
+        The answer to the request in `x-request` (which the contract tests send, comparing every number
+        to 1e-9 relative).
+      x-request:
+        method: POST
+        path: /geometry
+        body:
+          time: [0]
+          coordinates: {"hip_flexion": [0.3], "knee_angle": [-0.5]}
+          speeds: {"hip_flexion": [1], "knee_angle": [-2]}
+          outputs: ["mt_length"]
+      value:
+        endpoint: "/geometry"
+        model:
+          name: "LEMMM"
+          muscles: 43
+        time: [0]
+        units:
+          time: "s"
+          coordinates: "rad"
+          speeds: "rad/s"
+          mt_length: "m"
+        coordinates:
+          hip_flexion: [0.3]
+          hip_adduction: [0]
+          hip_rotation: [0]
+          knee_angle: [-0.5]
+          ankle_angle: [0]
+          subtalar_angle: [0]
+          mtp_angle: [0]
+          patella_angle: [0.2682611822306083]
+        speeds:
+          hip_flexion: [1]
+          hip_adduction: [0]
+          hip_rotation: [0]
+          knee_angle: [-2]
+          ankle_angle: [0]
+          subtalar_angle: [0]
+          mtp_angle: [0]
+          patella_angle: [0.17893158505556683]
+        muscles:
+          glut_med1: {"mt_length": [0.12484097178607864]}
+          glut_med2: {"mt_length": [0.13760880800210704]}
+          glut_med3: {"mt_length": [0.11688025230609377]}
+          glut_min1: {"mt_length": [0.08273578228043853]}
+          glut_min2: {"mt_length": [0.08397695493343152]}
+          glut_min3: {"mt_length": [0.08914643593295124]}
+          glut_max1: {"mt_length": [0.21302479997127183]}
+          glut_max2: {"mt_length": [0.22549787521885226]}
+          glut_max3: {"mt_length": [0.257046789556942]}
+          add_mag1: {"mt_length": [0.11798342512588536]}
+          add_mag2: {"mt_length": [0.19922134302625302]}
+          add_mag3: {"mt_length": [0.33838996948905536]}
+          add_long: {"mt_length": [0.20558329780661555]}
+          add_brev: {"mt_length": [0.13321665028903884]}
+          pect: {"mt_length": [0.09687315867606006]}
+          iliacus: {"mt_length": [0.19572731575109395]}
+          psoas: {"mt_length": [0.24736308513288632]}
+          quad_fem: {"mt_length": [0.07047480676329373]}
+          gem: {"mt_length": [0.06445654386958971]}
+          peri: {"mt_length": [0.13929887614344175]}
+          rect_fem: {"mt_length": [0.42113623868380196]}
+          semimem: {"mt_length": [0.4148779466239928]}
+          semiten: {"mt_length": [0.466808564148765]}
+          bifemlh: {"mt_length": [0.44667698155479657]}
+          grac: {"mt_length": [0.44065013165768985]}
+          sar: {"mt_length": [0.5510309156048407]}
+          tfl: {"mt_length": [0.5292164077015981]}
+          vas_med: {"mt_length": [0.19478898079712323]}
+          vas_int: {"mt_length": [0.20484653437420214]}
+          vas_lat: {"mt_length": [0.22261305194557218]}
+          bifemsh: {"mt_length": [0.25173506923466216]}
+          med_gas: {"mt_length": [0.4432311616359302]}
+          lat_gas: {"mt_length": [0.43957495319119877]}
+          soleus: {"mt_length": [0.2907302423209529]}
+          tib_post: {"mt_length": [0.34537914633423283]}
+          tib_ant: {"mt_length": [0.30378507609891636]}
+          flex_dig: {"mt_length": [0.4332822956640758]}
+          flex_hal: {"mt_length": [0.4201026580315732]}
+          per_brev: {"mt_length": [0.21080346554122112]}
+          per_long: {"mt_length": [0.3958144766296618]}
+          per_tert: {"mt_length": [0.17820590867886416]}
+          ext_dig: {"mt_length": [0.44167060859458357]}
+          ext_hal: {"mt_length": [0.40987243982770194]}
+        frames: {}
+        warnings: []
+    MuscleStateResponseOneFrame:
+      summary: "POST /muscle-state: one frame, `dynamic_force` and `state`"
+      description: |
+        The answer to the request in `x-request` (which the contract tests send, comparing every number
+        to 1e-9 relative).
+      x-request:
+        method: POST
+        path: /muscle-state
+        body:
+          time: [0]
+          coordinates: {"hip_flexion": [0.3], "knee_angle": [-0.5]}
+          speeds: {"hip_flexion": [1], "knee_angle": [-2]}
+          outputs: ["dynamic_force", "state"]
+      value:
+        endpoint: "/muscle-state"
+        model:
+          name: "LEMMM"
+          muscles: 43
+        time: [0]
+        units:
+          time: "s"
+          coordinates: "rad"
+          speeds: "rad/s"
+          dynamic_force: "N"
+          state: "1"
+        coordinates:
+          hip_flexion: [0.3]
+          hip_adduction: [0]
+          hip_rotation: [0]
+          knee_angle: [-0.5]
+          ankle_angle: [0]
+          subtalar_angle: [0]
+          mtp_angle: [0]
+          patella_angle: [0.2682611822306083]
+        speeds:
+          hip_flexion: [1]
+          hip_adduction: [0]
+          hip_rotation: [0]
+          knee_angle: [-2]
+          ankle_angle: [0]
+          subtalar_angle: [0]
+          mtp_angle: [0]
+          patella_angle: [0.17893158505556683]
+        muscles:
+          glut_med1: {"dynamic_force": [555.6021506703299], "state": ["taut"]}
+          glut_med2: {"dynamic_force": [416.90000486600974], "state": ["taut"]}
+          glut_med3: {"dynamic_force": [498.004462379904], "state": ["taut"]}
+          glut_min1: {"dynamic_force": [178.85358451992906], "state": ["taut"]}
+          glut_min2: {"dynamic_force": [194.9170362683907], "state": ["taut"]}
+          glut_min3: {"dynamic_force": [234.00340168901408], "state": ["taut"]}
+          glut_max1: {"dynamic_force": [244.826138420947], "state": ["taut"]}
+          glut_max2: {"dynamic_force": [446.0079375538192], "state": ["taut"]}
+          glut_max3: {"dynamic_force": [398.4770520257701], "state": ["taut"]}
+          add_mag1: {"dynamic_force": [271.0602119172692], "state": ["taut"]}
+          add_mag2: {"dynamic_force": [131.47820613665712], "state": ["taut"]}
+          add_mag3: {"dynamic_force": [216.78674169997174], "state": ["taut"]}
+          add_long: {"dynamic_force": [299.7699648979158], "state": ["taut"]}
+          add_brev: {"dynamic_force": [266.39629436532476], "state": ["taut"]}
+          pect: {"dynamic_force": [139.2945491057349], "state": ["taut"]}
+          iliacus: {"dynamic_force": [355.03724774758604], "state": ["taut"]}
+          psoas: {"dynamic_force": [306.3675715959199], "state": ["taut"]}
+          quad_fem: {"dynamic_force": [260.44313253520284], "state": ["taut"]}
+          gem: {"dynamic_force": [113.56046244403862], "state": ["taut"]}
+          peri: {"dynamic_force": [320.6793639400785], "state": ["taut"]}
+          rect_fem: {"dynamic_force": [884.5322723049665], "state": ["taut"]}
+          semimem: {"dynamic_force": [714.8124704877573], "state": ["taut"]}
+          semiten: {"dynamic_force": [309.43662406664413], "state": ["taut"]}
+          bifemlh: {"dynamic_force": [670.4493266140001], "state": ["taut"]}
+          grac: {"dynamic_force": [96.61868962216192], "state": ["taut"]}
+          sar: {"dynamic_force": [94.50640980855701], "state": ["taut"]}
+          tfl: {"dynamic_force": [135.02368315605722], "state": ["taut"]}
+          vas_med: {"dynamic_force": [1525.2583688938903], "state": ["taut"]}
+          vas_int: {"dynamic_force": [1481.2369192345407], "state": ["taut"]}
+          vas_lat: {"dynamic_force": [2224.2058656091303], "state": ["taut"]}
+          bifemsh: {"dynamic_force": [349.4955312733175], "state": ["taut"]}
+          med_gas: {"dynamic_force": [702.5670560515844], "state": ["taut"]}
+          lat_gas: {"dynamic_force": [341.5745619293401], "state": ["taut"]}
+          soleus: {"dynamic_force": [2453.2370417804154], "state": ["taut"]}
+          tib_post: {"dynamic_force": [1234.9436272908333], "state": ["taut"]}
+          tib_ant: {"dynamic_force": [548.565537214303], "state": ["taut"]}
+          flex_dig: {"dynamic_force": [267.40091709606975], "state": ["taut"]}
+          flex_hal: {"dynamic_force": [285.8539390365423], "state": ["taut"]}
+          per_brev: {"dynamic_force": [341.0001754449093], "state": ["taut"]}
+          per_long: {"dynamic_force": [722.4684150954508], "state": ["taut"]}
+          per_tert: {"dynamic_force": [89.79105823109585], "state": ["taut"]}
+          ext_dig: {"dynamic_force": [324.7234185103585], "state": ["taut"]}
+          ext_hal: {"dynamic_force": [105.40421673061742], "state": ["taut"]}
+        frames: {}
+        warnings: []
+    ForcesResponseOneFrame:
+      summary: "POST /forces: one frame, a knee extension torque of 10 N m, `force` only"
+      description: |
+        The answer to the request in `x-request` (which the contract tests send, comparing every number
+        to 1e-9 relative).
+      x-request:
+        method: POST
+        path: /forces
+        body:
+          time: [0]
+          coordinates: {"hip_flexion": [0.3], "knee_angle": [-0.5]}
+          speeds: {"hip_flexion": [1], "knee_angle": [-2]}
+          torques: {"knee_angle": [10]}
+          outputs: ["force"]
+      value:
+        endpoint: "/forces"
+        model:
+          name: "LEMMM"
+          muscles: 43
+        time: [0]
+        units:
+          time: "s"
+          coordinates: "rad"
+          speeds: "rad/s"
+          force: "N"
+          frames.objective: "1"
+          frames.max_activation: "1"
+          frames.residuals: "N m"
+        coordinates:
+          hip_flexion: [0.3]
+          hip_adduction: [0]
+          hip_rotation: [0]
+          knee_angle: [-0.5]
+          ankle_angle: [0]
+          subtalar_angle: [0]
+          mtp_angle: [0]
+          patella_angle: [0.2682611822306083]
+        speeds:
+          hip_flexion: [1]
+          hip_adduction: [0]
+          hip_rotation: [0]
+          knee_angle: [-2]
+          ankle_angle: [0]
+          subtalar_angle: [0]
+          mtp_angle: [0]
+          patella_angle: [0.17893158505556683]
+        muscles:
+          glut_med1: {"force": [0]}
+          glut_med2: {"force": [0]}
+          glut_med3: {"force": [0]}
+          glut_min1: {"force": [0]}
+          glut_min2: {"force": [0]}
+          glut_min3: {"force": [0]}
+          glut_max1: {"force": [0]}
+          glut_max2: {"force": [0]}
+          glut_max3: {"force": [0]}
+          add_mag1: {"force": [0]}
+          add_mag2: {"force": [0]}
+          add_mag3: {"force": [0]}
+          add_long: {"force": [0]}
+          add_brev: {"force": [0]}
+          pect: {"force": [0]}
+          iliacus: {"force": [0]}
+          psoas: {"force": [0]}
+          quad_fem: {"force": [0]}
+          gem: {"force": [0]}
+          peri: {"force": [0]}
+          rect_fem: {"force": [17.847594248272888]}
+          semimem: {"force": [0]}
+          semiten: {"force": [0]}
+          bifemlh: {"force": [0]}
+          grac: {"force": [0]}
+          sar: {"force": [0]}
+          tfl: {"force": [0.08547904858932359]}
+          vas_med: {"force": [47.16878545221684]}
+          vas_int: {"force": [44.99302973275177]}
+          vas_lat: {"force": [104.175965817294]}
+          bifemsh: {"force": [0]}
+          med_gas: {"force": [0]}
+          lat_gas: {"force": [0]}
+          soleus: {"force": [0]}
+          tib_post: {"force": [0]}
+          tib_ant: {"force": [0]}
+          flex_dig: {"force": [0]}
+          flex_hal: {"force": [0]}
+          per_brev: {"force": [0]}
+          per_long: {"force": [0]}
+          per_tert: {"force": [0]}
+          ext_dig: {"force": [0]}
+          ext_hal: {"force": [0]}
+        frames:
+          status: ["optimal"]
+          objective: [0.004480291461269112]
+          iterations: [2]
+          max_activation: [0.04683737572500463]
+          residuals: {"knee_angle": [-7.105427357601002e-15]}
+        warnings: []
+    BundledModel:
+      summary: The bundled model (data/models/lemmm.json)
+      description: What `GET /model` answers with the bundled model (also in `x-request`, which the contract tests send).
+      x-request:
+        method: GET
+        path: /model
+      value:
+        name: "LEMMM"
+        description: "Lower-Extremity Muscle Mechanics Model of M. Sellberg's thesis (after Delp 1990): Table 4.2 translations, Table 4.3 coordinates, Appendix C Euler axes, Appendix D film-angle constants, and the Appendix F FORTRAN listing (Block Data curves, knee splines, muscle parameters; the 43 muscle routines' Data statements). Table 4.4 and the Block Data agree for all 172 muscle parameters. Coordinate ranges from OpenSim gait2392 (knee clipped to the spline knots). Lengths converted cm -> m, pennation in degrees as printed. See PROVENANCE.md for line numbers, repairs and gait2392 differences."
+        coordinates:
+          - {"id": "hip_flexion", "range_rad": [-2.0943951, 2.0943951]}
+          - {"id": "hip_adduction", "range_rad": [-2.0943951, 2.0943951]}
+          - {"id": "hip_rotation", "range_rad": [-2.0943951, 2.0943951]}
+          - {"id": "knee_angle", "range_rad": [-2.0943951, 0.17453293]}
+          - {"id": "ankle_angle", "range_rad": [-1.57079633, 1.57079633]}
+          - {"id": "subtalar_angle", "range_rad": [-1.57079633, 1.57079633]}
+          - {"id": "mtp_angle", "range_rad": [-1.57079633, 1.57079633]}
+        torque_coordinates: ["hip_flexion", "hip_adduction", "hip_rotation", "knee_angle", "ankle_angle", "subtalar_angle"]
+        muscles:
+          - {"number": 1, "id": "glut_med1", "name": "gluteus medius 1", "max_isometric_force_N": 550, "optimal_fiber_length_m": 0.054, "pennation_angle_rad": 0.13962634015954636, "tendon_slack_length_m": 0.078, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 2, "id": "glut_med2", "name": "gluteus medius 2", "max_isometric_force_N": 380, "optimal_fiber_length_m": 0.084, "pennation_angle_rad": 0, "tendon_slack_length_m": 0.053, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 3, "id": "glut_med3", "name": "gluteus medius 3", "max_isometric_force_N": 435, "optimal_fiber_length_m": 0.065, "pennation_angle_rad": 0.3316125578789226, "tendon_slack_length_m": 0.053, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 4, "id": "glut_min1", "name": "gluteus minimus 1", "max_isometric_force_N": 180, "optimal_fiber_length_m": 0.068, "pennation_angle_rad": 0.17453292519943295, "tendon_slack_length_m": 0.016, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 5, "id": "glut_min2", "name": "gluteus minimus 2", "max_isometric_force_N": 190, "optimal_fiber_length_m": 0.056, "pennation_angle_rad": 0, "tendon_slack_length_m": 0.026, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 6, "id": "glut_min3", "name": "gluteus minimus 3", "max_isometric_force_N": 215, "optimal_fiber_length_m": 0.038, "pennation_angle_rad": 0.017453292519943295, "tendon_slack_length_m": 0.051, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 7, "id": "glut_max1", "name": "gluteus maximus 1", "max_isometric_force_N": 380, "optimal_fiber_length_m": 0.142, "pennation_angle_rad": 0.08726646259971647, "tendon_slack_length_m": 0.125, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 4}
+          - {"number": 8, "id": "glut_max2", "name": "gluteus maximus 2", "max_isometric_force_N": 550, "optimal_fiber_length_m": 0.147, "pennation_angle_rad": 0, "tendon_slack_length_m": 0.127, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 4}
+          - {"number": 9, "id": "glut_max3", "name": "gluteus maximus 3", "max_isometric_force_N": 370, "optimal_fiber_length_m": 0.144, "pennation_angle_rad": 0.08726646259971647, "tendon_slack_length_m": 0.145, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 4}
+          - {"number": 10, "id": "add_mag1", "name": "adductor magnus 1", "max_isometric_force_N": 345, "optimal_fiber_length_m": 0.087, "pennation_angle_rad": 0.08726646259971647, "tendon_slack_length_m": 0.06, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 11, "id": "add_mag2", "name": "adductor magnus 2", "max_isometric_force_N": 310, "optimal_fiber_length_m": 0.121, "pennation_angle_rad": 0.05235987755982988, "tendon_slack_length_m": 0.13, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 12, "id": "add_mag3", "name": "adductor magnus 3", "max_isometric_force_N": 445, "optimal_fiber_length_m": 0.131, "pennation_angle_rad": 0.08726646259971647, "tendon_slack_length_m": 0.26, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 13, "id": "add_long", "name": "adductor longus", "max_isometric_force_N": 420, "optimal_fiber_length_m": 0.138, "pennation_angle_rad": 0.10471975511965977, "tendon_slack_length_m": 0.11, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 14, "id": "add_brev", "name": "adductor brevis", "max_isometric_force_N": 285, "optimal_fiber_length_m": 0.133, "pennation_angle_rad": 0, "tendon_slack_length_m": 0.02, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 15, "id": "pect", "name": "pectineus", "max_isometric_force_N": 175, "optimal_fiber_length_m": 0.133, "pennation_angle_rad": 0, "tendon_slack_length_m": 0.001, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 16, "id": "iliacus", "name": "iliacus", "max_isometric_force_N": 430, "optimal_fiber_length_m": 0.1, "pennation_angle_rad": 0.12217304763960307, "tendon_slack_length_m": 0.09, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 4}
+          - {"number": 17, "id": "psoas", "name": "psoas", "max_isometric_force_N": 370, "optimal_fiber_length_m": 0.104, "pennation_angle_rad": 0.13962634015954636, "tendon_slack_length_m": 0.13, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 4}
+          - {"number": 18, "id": "quad_fem", "name": "quadratus femoris", "max_isometric_force_N": 255, "optimal_fiber_length_m": 0.054, "pennation_angle_rad": 0, "tendon_slack_length_m": 0.024, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 19, "id": "gem", "name": "gemelli", "max_isometric_force_N": 110, "optimal_fiber_length_m": 0.024, "pennation_angle_rad": 0, "tendon_slack_length_m": 0.039, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 2}
+          - {"number": 20, "id": "peri", "name": "piriformis", "max_isometric_force_N": 295, "optimal_fiber_length_m": 0.026, "pennation_angle_rad": 0.17453292519943295, "tendon_slack_length_m": 0.115, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation"], "path_points": 3}
+          - {"number": 21, "id": "rect_fem", "name": "rectus femoris", "max_isometric_force_N": 780, "optimal_fiber_length_m": 0.084, "pennation_angle_rad": 0.08726646259971647, "tendon_slack_length_m": 0.346, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation", "knee_angle"], "path_points": 3}
+          - {"number": 22, "id": "semimem", "name": "semimembranosus", "max_isometric_force_N": 1030, "optimal_fiber_length_m": 0.08, "pennation_angle_rad": 0.2617993877991494, "tendon_slack_length_m": 0.359, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation", "knee_angle"], "path_points": 2}
+          - {"number": 23, "id": "semiten", "name": "semitendinosus", "max_isometric_force_N": 330, "optimal_fiber_length_m": 0.201, "pennation_angle_rad": 0.08726646259971647, "tendon_slack_length_m": 0.262, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation", "knee_angle"], "path_points": 4}
+          - {"number": 24, "id": "bifemlh", "name": "biceps femoris (long head)", "max_isometric_force_N": 720, "optimal_fiber_length_m": 0.109, "pennation_angle_rad": 0, "tendon_slack_length_m": 0.341, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation", "knee_angle"], "path_points": 2}
+          - {"number": 25, "id": "grac", "name": "gracilis", "max_isometric_force_N": 110, "optimal_fiber_length_m": 0.352, "pennation_angle_rad": 0.05235987755982988, "tendon_slack_length_m": 0.14, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation", "knee_angle"], "path_points": 3}
+          - {"number": 26, "id": "sar", "name": "sartorius", "max_isometric_force_N": 105, "optimal_fiber_length_m": 0.579, "pennation_angle_rad": 0, "tendon_slack_length_m": 0.04, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation", "knee_angle"], "path_points": 5}
+          - {"number": 27, "id": "tfl", "name": "tensor fasciae latae", "max_isometric_force_N": 155, "optimal_fiber_length_m": 0.095, "pennation_angle_rad": 0.05235987755982988, "tendon_slack_length_m": 0.425, "coordinates": ["hip_flexion", "hip_adduction", "hip_rotation", "knee_angle"], "path_points": 4}
+          - {"number": 28, "id": "vas_med", "name": "vastus medialis", "max_isometric_force_N": 1295, "optimal_fiber_length_m": 0.089, "pennation_angle_rad": 0.08726646259971647, "tendon_slack_length_m": 0.126, "coordinates": ["knee_angle"], "path_points": 5}
+          - {"number": 29, "id": "vas_int", "name": "vastus intermedius", "max_isometric_force_N": 1235, "optimal_fiber_length_m": 0.087, "pennation_angle_rad": 0.05235987755982988, "tendon_slack_length_m": 0.136, "coordinates": ["knee_angle"], "path_points": 4}
+          - {"number": 30, "id": "vas_lat", "name": "vastus lateralis", "max_isometric_force_N": 1870, "optimal_fiber_length_m": 0.084, "pennation_angle_rad": 0.08726646259971647, "tendon_slack_length_m": 0.157, "coordinates": ["knee_angle"], "path_points": 5}
+          - {"number": 31, "id": "bifemsh", "name": "biceps femoris (short head)", "max_isometric_force_N": 400, "optimal_fiber_length_m": 0.173, "pennation_angle_rad": 0.40142572795869574, "tendon_slack_length_m": 0.1, "coordinates": ["knee_angle"], "path_points": 2}
+          - {"number": 32, "id": "med_gas", "name": "medial gastrocnemius", "max_isometric_force_N": 1115, "optimal_fiber_length_m": 0.045, "pennation_angle_rad": 0.29670597283903605, "tendon_slack_length_m": 0.408, "coordinates": ["knee_angle", "ankle_angle", "subtalar_angle"], "path_points": 4}
+          - {"number": 33, "id": "lat_gas", "name": "lateral gastrocnemius", "max_isometric_force_N": 490, "optimal_fiber_length_m": 0.064, "pennation_angle_rad": 0.13962634015954636, "tendon_slack_length_m": 0.385, "coordinates": ["knee_angle", "ankle_angle", "subtalar_angle"], "path_points": 4}
+          - {"number": 34, "id": "soleus", "name": "soleus", "max_isometric_force_N": 2830, "optimal_fiber_length_m": 0.03, "pennation_angle_rad": 0.4363323129985824, "tendon_slack_length_m": 0.268, "coordinates": ["ankle_angle", "subtalar_angle"], "path_points": 2}
+          - {"number": 35, "id": "tib_post", "name": "tibialis posterior", "max_isometric_force_N": 1270, "optimal_fiber_length_m": 0.031, "pennation_angle_rad": 0.20943951023931953, "tendon_slack_length_m": 0.31, "coordinates": ["ankle_angle", "subtalar_angle"], "path_points": 4}
+          - {"number": 36, "id": "tib_ant", "name": "tibialis anterior", "max_isometric_force_N": 600, "optimal_fiber_length_m": 0.098, "pennation_angle_rad": 0.08726646259971647, "tendon_slack_length_m": 0.223, "coordinates": ["ankle_angle", "subtalar_angle"], "path_points": 3}
+          - {"number": 37, "id": "flex_dig", "name": "flexor digitorum longus", "max_isometric_force_N": 310, "optimal_fiber_length_m": 0.034, "pennation_angle_rad": 0.12217304763960307, "tendon_slack_length_m": 0.4, "coordinates": ["ankle_angle", "subtalar_angle", "mtp_angle"], "path_points": 8}
+          - {"number": 38, "id": "flex_hal", "name": "flexor hallucis longus", "max_isometric_force_N": 320, "optimal_fiber_length_m": 0.043, "pennation_angle_rad": 0.17453292519943295, "tendon_slack_length_m": 0.38, "coordinates": ["ankle_angle", "subtalar_angle", "mtp_angle"], "path_points": 7}
+          - {"number": 39, "id": "per_brev", "name": "peroneus brevis", "max_isometric_force_N": 350, "optimal_fiber_length_m": 0.05, "pennation_angle_rad": 0.08726646259971647, "tendon_slack_length_m": 0.161, "coordinates": ["ankle_angle", "subtalar_angle"], "path_points": 5}
+          - {"number": 40, "id": "per_long", "name": "peroneus longus", "max_isometric_force_N": 755, "optimal_fiber_length_m": 0.049, "pennation_angle_rad": 0.17453292519943295, "tendon_slack_length_m": 0.345, "coordinates": ["ankle_angle", "subtalar_angle"], "path_points": 7}
+          - {"number": 41, "id": "per_tert", "name": "peroneus tertius", "max_isometric_force_N": 90, "optimal_fiber_length_m": 0.079, "pennation_angle_rad": 0.22689280275926285, "tendon_slack_length_m": 0.1, "coordinates": ["ankle_angle", "subtalar_angle"], "path_points": 3}
+          - {"number": 42, "id": "ext_dig", "name": "extensor digitorum longus", "max_isometric_force_N": 340, "optimal_fiber_length_m": 0.102, "pennation_angle_rad": 0.13962634015954636, "tendon_slack_length_m": 0.345, "coordinates": ["ankle_angle", "subtalar_angle", "mtp_angle"], "path_points": 6}
+          - {"number": 43, "id": "ext_hal", "name": "extensor hallucis longus", "max_isometric_force_N": 110, "optimal_fiber_length_m": 0.111, "pennation_angle_rad": 0.10471975511965977, "tendon_slack_length_m": 0.305, "coordinates": ["ankle_angle", "subtalar_angle", "mtp_angle"], "path_points": 7}

@@ -262,9 +262,10 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
     const std::string origin = req.get_header_value("Origin");
     const bool originAllowed = !origin.empty() &&
         (anyOrigin || std::find(cfg.cors_origins.begin(), cfg.cors_origins.end(), origin) != cfg.cors_origins.end());
+    // Responses differ by Accept-Encoding (gzip) and, with a list of origins, by Origin: say so to caches.
+    res.set_header("Vary", cfg.cors_origins.empty() || anyOrigin ? "Accept-Encoding" : "Origin, Accept-Encoding");
     if (originAllowed) {
       res.set_header("Access-Control-Allow-Origin", anyOrigin ? "*" : origin);
-      if (!anyOrigin) res.set_header("Vary", "Origin");
       res.set_header("Access-Control-Expose-Headers", "X-Request-Id, Retry-After");
     }
     if (req.method == "OPTIONS" && !origin.empty() && req.has_header("Access-Control-Request-Method")) {
@@ -282,10 +283,60 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
       finish(res);
       return httplib::Server::HandlerResponse::Handled;
     }
-    // A POST must say how its body ends: without Content-Length or Transfer-Encoding cpp-httplib would wait
-    // for the read timeout. (Chunked bodies are read by the handlers below, which apply the size limit.)
-    if (req.method == "POST" && !req.has_header("Transfer-Encoding") && !req.has_header("Content-Length")) {
-      sendProblem(res, simpleProblem(411, "Length required", "send the trial with a Content-Length header"));
+    // Framing that could be read two ways (request smuggling behind a proxy), or that cpp-httplib would
+    // misread: refused, and the connection closed.
+    const auto refuseFraming = [&](int status, std::string title, std::string detail) {
+      tl.close = true;
+      sendProblem(res, simpleProblem(status, std::move(title), std::move(detail)));
+      finish(res);
+      return httplib::Server::HandlerResponse::Handled;
+    };
+    for (const auto& [name, value] : req.headers)
+      if (value.find('\0') != std::string::npos || name.find('\0') != std::string::npos)
+        return refuseFraming(400, "Bad request", "a header holds a NUL byte (RFC 9110 section 5.5)");
+    if (req.get_header_value_count("Content-Length") > 1)
+      return refuseFraming(400, "Bad request", "the request has more than one Content-Length header");
+    if (req.has_header("Transfer-Encoding")) {
+      if (req.get_header_value_count("Transfer-Encoding") > 1 || strcasecmp(req.get_header_value("Transfer-Encoding").c_str(), "chunked") != 0)
+        return refuseFraming(400, "Bad request", "the only Transfer-Encoding accepted is \"chunked\"");
+      if (req.has_header("Content-Length"))
+        return refuseFraming(400, "Bad request", "the request has both Content-Length and Transfer-Encoding");
+    }
+    if (const std::string ce = req.get_header_value("Content-Encoding");
+        !ce.empty() && strcasecmp(ce.c_str(), "identity") != 0 && strcasecmp(ce.c_str(), "gzip") != 0 &&
+        strcasecmp(ce.c_str(), "deflate") != 0 && strcasecmp(ce.c_str(), "br") != 0)
+      return refuseFraming(415, "Unsupported media type",
+                           "Content-Encoding \"" + ce + "\" is not supported (send identity, gzip, deflate or br)");
+    if (req.is_multipart_form_data()) {
+      // cpp-httplib reads multipart bodies only with a part-header callback: refused here, unread.
+      if (isComputeRoute(req.path))
+        return refuseFraming(415, "Unsupported media type",
+                             "multipart bodies are not accepted: send the trial as Content-Type: application/json");
+      if (isGetRoute(req.path)) {
+        res.set_header("Allow", "GET, HEAD, OPTIONS");
+        return refuseFraming(405, "Method not allowed", req.method + " is not supported on " + req.path);
+      }
+      return refuseFraming(404, "Not found", req.method + " " + req.path + ": no such resource (see GET /openapi.yaml)");
+    }
+    // A request with a body must say how it ends: without Content-Length or Transfer-Encoding cpp-httplib
+    // would wait for the read timeout. (Chunked bodies are read by the handlers below, which apply the
+    // size limit.)
+    if ((req.method == "POST" || req.method == "PUT" || req.method == "PATCH") && !req.has_header("Transfer-Encoding") &&
+        !req.has_header("Content-Length")) {
+      sendProblem(res, simpleProblem(411, "Length required", "send the body with a Content-Length header"));
+      finish(res);
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    // Methods cpp-httplib parses but does not route (TRACE, CONNECT): 405 on a known path.
+    if (req.method != "GET" && req.method != "HEAD" && req.method != "POST" && req.method != "PUT" &&
+        req.method != "PATCH" && req.method != "DELETE" && req.method != "OPTIONS") {
+      if (declaresBody(req)) tl.close = true;
+      if (isComputeRoute(req.path) || isGetRoute(req.path)) {
+        res.set_header("Allow", isComputeRoute(req.path) ? "POST, OPTIONS" : "GET, HEAD, OPTIONS");
+        sendProblem(res, simpleProblem(405, "Method not allowed", req.method + " is not supported on " + req.path));
+      } else {
+        sendProblem(res, simpleProblem(404, "Not found", req.method + " " + req.path + ": no such resource (see GET /openapi.yaml)"));
+      }
       finish(res);
       return httplib::Server::HandlerResponse::Handled;
     }
@@ -303,7 +354,7 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
     if (!cfg.log_requests) return;
     const std::size_t out = res.body.empty() ? (tl.streamed_bytes ? tl.streamed_bytes : res.content_length_) : res.body.size();
     std::vector<std::pair<std::string, std::string>> f = {
-        {"request_id", jsonString(scoped ? tl.id : newRequestId())},
+        {"request_id", jsonString(res.has_header("X-Request-Id") ? res.get_header_value("X-Request-Id") : newRequestId())},
         {"method", jsonString(req.method)},
         {"path", jsonString(req.path.substr(0, 256))},
         {"route", jsonString(route)},
@@ -344,6 +395,12 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
         sendProblem(res, simpleProblem(413, "Payload too large",
                                        "the request body exceeds the server's limit of " + std::to_string(cfg.max_body_bytes) +
                                            " bytes (--max-body-bytes); split the trial into shorter pieces"));
+      } else if (!b.complete && !b.late && Clock::now() - tl.start < std::chrono::seconds(cfg.read_timeout_s)) {
+        // The read failed before any time limit could have passed: the framing or encoding is broken.
+        tl.close = true;
+        sendProblem(res, simpleProblem(400, "Bad request",
+                                       "the request body could not be read: malformed chunked framing or Content-Encoding, "
+                                       "or the connection was closed before the body was complete"));
       } else if (!b.complete) {
         tl.close = true;
         sendProblem(res, simpleProblem(408, "Request timeout",
@@ -456,6 +513,11 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
   });
 
   svr.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& req, httplib::Response& res) {
+    // Requests cpp-httplib could not parse never reached the pre-routing handler: give them an id here.
+    if (!res.has_header("X-Request-Id")) {
+      if (!tl.active) tl.id = newRequestId();
+      res.set_header("X-Request-Id", tl.id);
+    }
     if (!res.body.empty() || res.content_length_ > 0 || res.is_chunked_content_provider_)
       return httplib::Server::HandlerResponse::Unhandled;  // already a problem document
     Problem p;

@@ -19,6 +19,7 @@ using ordered_json = nlohmann::ordered_json;
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMaxReportedErrors = 50;
+constexpr int kMaxDepth = 32;  // a trial nests 4 deep; deeper bodies are refused before they cost anything
 constexpr double kMaxSpeed_rad_s = 1000.0;  // 57 000 deg/s
 constexpr double kMaxTorque_Nm = 1e5;
 constexpr double kMaxAbsTime_s = 1e6;
@@ -232,6 +233,7 @@ class PointerTracker : public nlohmann::json_sax<json> {
     return p;
   }
   bool overflow = false;
+  bool tooDeep = false;  // stopped where nesting exceeds kMaxDepth
   std::string message;
   std::size_t end = 0;    // byte just past the failing token
   std::string lastToken;  // its text
@@ -245,6 +247,7 @@ class PointerTracker : public nlohmann::json_sax<json> {
   bool binary(binary_t&) override { return value(); }
   bool start_object(std::size_t) override {
     value();
+    if (stack_.size() >= static_cast<std::size_t>(kMaxDepth)) return tooDeep = true, false;
     stack_.push_back({false, 0, {}, false});
     return true;
   }
@@ -259,6 +262,7 @@ class PointerTracker : public nlohmann::json_sax<json> {
   }
   bool start_array(std::size_t) override {
     value();
+    if (stack_.size() >= static_cast<std::size_t>(kMaxDepth)) return tooDeep = true, false;
     stack_.push_back({true, 0, {}, false});
     return true;
   }
@@ -294,7 +298,6 @@ class PointerTracker : public nlohmann::json_sax<json> {
 
 namespace {
 
-constexpr int kMaxDepth = 32;  // a trial nests 4 deep; deeper bodies are refused before they cost anything
 struct TooDeep {};
 struct TooManyValues {};
 
@@ -390,6 +393,7 @@ Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view bo
     return true;
   };
   bool tooDeep = false;
+  std::string deepText;  // the body with overflowing numbers replaced, when nesting was found too deep there
   try {
     doc = json::parse(body.begin(), body.end(), guard);
   } catch (const TooDeep&) {
@@ -411,6 +415,11 @@ Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view bo
     for (;;) {
       PointerTracker tracker;
       if (json::sax_parse(text.begin(), text.end(), &tracker)) break;
+      if (tracker.tooDeep) {
+        tooDeep = true;  // reported below, as for a body without overflowing numbers
+        deepText = std::move(text);
+        break;
+      }
       if (tracker.overflow && overflows.size() < kMaxReportedErrors && tracker.end >= tracker.lastToken.size() &&
           text.compare(tracker.end - tracker.lastToken.size(), tracker.lastToken.size(), tracker.lastToken) == 0) {
         overflows.push_back({tracker.pointer(), "must be a finite number (overflows double precision)"});
@@ -424,16 +433,19 @@ Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view bo
       p.errors.push_back({tracker.pointer(), "not valid JSON here: " + tracker.message});
       throw RequestError(std::move(p));
     }
-    Problem p;
-    p.status = 422;
-    p.title = "The trial is not valid";
-    p.detail = std::to_string(overflows.size()) + " number(s) in the body beyond the range of double precision";
-    p.errors = std::move(overflows);
-    throw RequestError(std::move(p));
+    if (!tooDeep) {
+      Problem p;
+      p.status = 422;
+      p.title = "The trial is not valid";
+      p.detail = std::to_string(overflows.size()) + " number(s) in the body beyond the range of double precision";
+      p.errors = std::move(overflows);
+      throw RequestError(std::move(p));
+    }
   }
   if (tooDeep || duplicateKey) {
     StructureTracker t;
-    json::sax_parse(body.begin(), body.end(), &t);
+    if (deepText.empty()) json::sax_parse(body.begin(), body.end(), &t);
+    else json::sax_parse(deepText.begin(), deepText.end(), &t);
     Problem p;
     if (tooDeep) {
       p.status = 400;
@@ -447,6 +459,17 @@ Request decodeRequest(const Model& model, Endpoint endpoint, std::string_view bo
       p.detail = "The request body repeats a key in an object; which value was meant is ambiguous (RFC 8259 section 4).";
       for (const auto& d : t.duplicates) p.errors.push_back({d, "duplicate key: this key appears earlier in the same object"});
     }
+    throw RequestError(std::move(p));
+  }
+  // nlohmann's lexer takes a NUL byte for the end of the input: a body that parsed but holds one had
+  // bytes after it silently dropped. (A NUL inside a string or between tokens is a parse error above,
+  // with its pointer; JSON text never holds a raw NUL.)
+  if (const auto nul = body.find('\0'); nul != std::string_view::npos) {
+    Problem p;
+    p.status = 400;
+    p.title = "Malformed JSON";
+    p.detail = "The request body holds a NUL byte at offset " + std::to_string(nul) + "; JSON text cannot contain one.";
+    p.errors.push_back({"", "not valid JSON: NUL byte at offset " + std::to_string(nul)});
     throw RequestError(std::move(p));
   }
   if (const auto t = doc.is_object() ? doc.find("time") : doc.end(); doc.is_object() && t != doc.end() && t->is_array() &&

@@ -116,7 +116,7 @@ ComputeResult compute(const Model& model, WorkerPool& pool, const Request& req,
 
   // Frames are dealt to the chunks in turn (0, k, 2k, ... then 1, k+1, ...) rather than in blocks: costly
   // frames come in runs (the infeasible push-off frames of gait), and interleaving spreads them.
-  const std::size_t stride = std::max<std::size_t>(1, std::min(n, pool.threadCount() * 4));
+  const std::size_t stride = std::max<std::size_t>(1, std::min({n, pool.threadCount() * 4, pool.queueCapacity()}));
   std::vector<std::size_t> order;
   order.reserve(n);
   for (std::size_t s0 = 0; s0 < stride; ++s0)

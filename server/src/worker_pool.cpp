@@ -59,8 +59,9 @@ std::size_t WorkerPool::queueDepth() const {
 
 void WorkerPool::parallelFor(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body) {
   if (n == 0) return;
-  // About four chunks per worker balances uneven frames (infeasible frames cost more) at little overhead.
-  const std::size_t chunks = std::min(n, workers_.size() * 4);
+  // About four chunks per worker balances uneven frames (infeasible frames cost more) at little overhead;
+  // never more than the queue holds, so that an idle pool always accepts a request.
+  const std::size_t chunks = std::min({n, workers_.size() * 4, capacity_});
   const std::size_t per = (n + chunks - 1) / chunks;
   struct Shared {
     std::mutex mu;

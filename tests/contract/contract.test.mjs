@@ -13,6 +13,7 @@ import { serverForTests, TRIAL, TRIAL_TEXT } from './lib/context.mjs';
 import {
   SPEC,
   SPEC_TEXT,
+  allResponses,
   componentValidator,
   deref,
   enumOf,
@@ -75,6 +76,22 @@ function leafSeries(value, ptr, out = []) {
 
 function pointers(res) {
   return res.body.errors.map((e) => e.pointer);
+}
+
+/** Deep equality with numbers compared to 1e-9 relative (1e-12 absolute near zero). */
+function assertApproxEqual(actual, expected, what, ptr = '') {
+  if (typeof expected === 'number' && typeof actual === 'number') {
+    assert.ok(Math.abs(actual - expected) <= 1e-12 + 1e-9 * Math.abs(expected), `${what}: ${ptr} is ${actual}, expected ${expected}`);
+  } else if (Array.isArray(expected)) {
+    assert.ok(Array.isArray(actual) && actual.length === expected.length, `${what}: ${ptr} has ${actual?.length} elements, expected ${expected.length}`);
+    expected.forEach((e, i) => assertApproxEqual(actual[i], e, what, `${ptr}/${i}`));
+  } else if (expected !== null && typeof expected === 'object') {
+    assert.ok(actual !== null && typeof actual === 'object' && !Array.isArray(actual), `${what}: ${ptr} is not an object`);
+    assert.deepEqual(Object.keys(actual), Object.keys(expected), `${what}: keys of ${ptr || '(root)'}`);
+    for (const k of Object.keys(expected)) assertApproxEqual(actual[k], expected[k], what, `${ptr}/${k}`);
+  } else {
+    assert.equal(actual, expected, `${what}: ${ptr}`);
+  }
 }
 
 function assertRequestValid(path, body) {
@@ -155,18 +172,61 @@ describe('the contract document', () => {
     }
   });
 
-  test('every response example matches its schema, and the 400 and 422 examples are what the server answers', async () => {
+  test('every response example matches its schema, and those with an x-request are what the server answers', async () => {
     const examples = responseExamples();
-    // Examples with an x-request are sent (x-request.body as JSON, x-request.text as is) and compared.
-    for (const status of ['400', '422']) assert.ok(examples.some((e) => e.status === status && e.example['x-request']), `a ${status} example with an x-request`);
+    // Examples with an x-request are sent (x-request.body as JSON, x-request.text as is; method POST
+    // unless said otherwise) and compared: problem documents exactly, 200 bodies number by number.
+    for (const status of ['200', '400', '404', '405', '415', '422']) assert.ok(examples.some((e) => e.status === status && e.example['x-request']), `a ${status} example with an x-request`);
+    for (const path of ['/geometry', '/muscle-state', '/forces', '/healthz', '/model', '/metrics', '/openapi.yaml']) {
+      assert.ok(examples.some((e) => e.path === path && e.status === '200'), `a 200 example for GET or POST ${path}`);
+    }
+    let sent = 0;
+    const seen = new Set(); // a component's example is listed once per operation using it: send it once
     for (const ex of examples) {
       const validate = validatorFor(ex.schema, `example-schema:${ex.method}:${ex.path}:${ex.status}:${ex.media}`);
       assert.ok(validate(ex.example.value), `example ${ex.name} (${ex.path} ${ex.status}) does not match its schema:\n${formatErrors(validate.errors)}`);
       const req = ex.example['x-request'];
-      if (req) {
-        const res = req.text !== undefined ? await api.call('POST', req.path, { body: req.text }) : await post(req.path, req.body);
-        assert.equal(res.status, ex.example.value.status);
-        assert.deepEqual(res.body, ex.example.value, `the server's answer differs from example ${ex.name}`);
+      if (!req || seen.has(ex.example)) continue;
+      seen.add(ex.example);
+      ++sent;
+      const method = req.method ?? 'POST';
+      const opts = {};
+      if (req.text !== undefined) opts.body = req.text;
+      else if (req.body !== undefined) opts.json = req.body;
+      if (req.contentType !== undefined) opts.contentType = req.contentType;
+      const res = await api.call(method, req.path, opts);
+      const expectStatus = Number(ex.status);
+      assert.equal(res.status, expectStatus, `example ${ex.name}: ${res.text.slice(0, 200)}`);
+      if (res.status >= 400) assert.deepEqual(res.body, ex.example.value, `the server's answer differs from example ${ex.name}`);
+      else assertApproxEqual(res.body, ex.example.value, `example ${ex.name}`);
+    }
+    assert.ok(sent >= 10, `only ${sent} examples have an x-request`);
+  });
+
+  test('every response documents X-Request-Id; 401 WWW-Authenticate, 405 Allow, 503 Retry-After, 408 Connection', () => {
+    const all = allResponses();
+    assert.ok(all.length > 30);
+    for (const { where, status, response } of all) {
+      assert.ok(status, `${where}: a component response of unknown status (lib/openapi.mjs allResponses)`);
+      const headers = Object.fromEntries(Object.entries(response.headers ?? {}).map(([k, v]) => [k.toLowerCase(), deref(v)]));
+      assert.equal(headers['x-request-id']?.required, true, `${where}: X-Request-Id (required)`);
+      const must = { 401: 'www-authenticate', 405: 'allow', 503: 'retry-after', 408: 'connection' }[status];
+      if (must && !(status === '503' && where.includes('/healthz'))) assert.equal(headers[must]?.required, true, `${where}: ${must} (required)`);
+    }
+  });
+
+  test('security: bearerAuth is optional, every operation but GET /healthz may answer 401', () => {
+    assert.equal(SPEC.components.securitySchemes.bearerAuth.type, 'http');
+    assert.equal(SPEC.components.securitySchemes.bearerAuth.scheme, 'bearer');
+    assert.deepEqual(SPEC.security, [{ bearerAuth: [] }, {}], 'a token is optional: only servers started with one require it');
+    for (const [p, item] of Object.entries(SPEC.paths)) {
+      for (const [m, op] of Object.entries(item)) {
+        if (p === '/healthz') {
+          assert.deepEqual(op.security, [], 'GET /healthz never needs a token');
+          assert.equal(op.responses['401'], undefined);
+        } else {
+          assert.ok(op.responses['401'], `${m.toUpperCase()} ${p} documents 401`);
+        }
       }
     }
   });
@@ -510,13 +570,17 @@ describe('transport errors', () => {
     assert.equal(res.status, 415);
   });
 
-  test('POST /forces: a body over the limit → 413', async () => {
-    // A valid trial padded with whitespace to 300 KB: only its size is wrong.
-    const body = TRIAL_TEXT + ' '.repeat(300 * 1024 - TRIAL_TEXT.length);
+  test('POST /forces: a body over the limit → 413, and the connection is closed', async () => {
+    // A valid trial padded with whitespace to 64 KiB over the limit: only its size is wrong. (On a socket
+    // of its own: the server answers from the Content-Length and closes without reading the body.)
+    const body = TRIAL_TEXT + ' '.repeat(server.maxBodyBytes + 65536 - TRIAL_TEXT.length);
     assert.ok(body.length > server.maxBodyBytes, `the padded body (${body.length} bytes) exceeds --max-body-bytes ${server.maxBodyBytes}`);
-    const res = await api.call('POST', '/forces', { body });
+    const res = await api.send('POST', '/forces', { headers: { 'content-type': 'application/json', connection: 'keep-alive' }, body, waitClose: 3000 });
     assert.equal(res.status, 413);
     assert.equal(res.contentType, 'application/problem+json');
+    assert.equal(res.body.title, 'Payload too large');
+    assert.match(res.body.detail, new RegExp(`limit of ${server.maxBodyBytes} bytes`));
+    assert.ok(res.closed, 'the server closes the connection after refusing an unread body');
   });
 
   // 411: the body must announce its length; checked before the body is read and before anything else.
@@ -542,7 +606,7 @@ describe('transport errors', () => {
   });
 
   test('POST /forces: a chunked body over the size limit → 413', async () => {
-    const padding = ' '.repeat(300 * 1024);
+    const padding = ' '.repeat(server.maxBodyBytes + 1024);
     assert.ok(TRIAL_TEXT.length + padding.length > server.maxBodyBytes);
     const res = await api.chunked('/forces', [TRIAL_TEXT, padding]);
     assert.equal(res.status, 413, res.text.slice(0, 200));
@@ -566,14 +630,29 @@ describe('transport errors', () => {
     assert.equal(res.contentType, 'application/problem+json');
   });
 
-  test('GET /forces: a method the path does not support → 404 (the server does not answer 405)', async () => {
+  test('GET /forces: a method the path does not support → 405 with Allow: POST, OPTIONS', async () => {
     const res = await api.get('/forces');
-    assert.equal(res.status, 404);
+    assert.equal(res.status, 405);
+    assert.equal(res.headers.get('allow'), 'POST, OPTIONS');
+    assert.equal(res.body.title, 'Method not allowed');
   });
 
-  test('DELETE /healthz and POST /model → 404', async () => {
-    assert.equal((await api.call('DELETE', '/healthz')).status, 404);
-    assert.equal((await api.call('POST', '/model', { json: {} })).status, 404);
+  test('DELETE /healthz and POST /model → 405 with Allow: GET, HEAD, OPTIONS', async () => {
+    for (const res of [await api.call('DELETE', '/healthz'), await api.call('POST', '/model', { json: {} })]) {
+      assert.equal(res.status, 405);
+      assert.equal(res.headers.get('allow'), 'GET, HEAD, OPTIONS');
+    }
+  });
+
+  test('OPTIONS on a listed path → 204 with Allow; on an unknown path → 404', async () => {
+    let res = await api.call('OPTIONS', '/forces');
+    assert.equal(res.status, 204);
+    assert.equal(res.headers.get('allow'), 'POST, OPTIONS');
+    assert.equal(res.text, '');
+    res = await api.call('OPTIONS', '/metrics');
+    assert.equal(res.headers.get('allow'), 'GET, HEAD, OPTIONS');
+    res = await api.call('OPTIONS', '/nope');
+    assert.equal(res.status, 404);
   });
 });
 

@@ -1,11 +1,15 @@
 #!/usr/bin/env node
 // Runs the contract tests against a fresh lemmm-server:
 //
-//   node run.mjs --server PATH [--max-body-bytes N] [--timeout SECONDS] [-- NODE_TEST_ARGS...]
+//   node run.mjs --server PATH [--max-body-bytes N] [--timeout SECONDS] [--sanitized] [-- NODE_TEST_ARGS...]
 //
-// PATH may also come from LEMMM_SERVER. Starts the server on a free loopback port with --threads 2 and a
-// small --max-body-bytes, waits for GET /healthz, runs lint.test.mjs and contract.test.mjs with node's
-// test runner (spec reporter), and always stops the server. Exits non-zero when a test fails.
+// PATH may also come from LEMMM_SERVER. Starts the shared server on a free loopback port with --threads 2
+// and --max-body-bytes 4 MiB (lib/server.mjs), waits for GET /healthz, runs servers.test.mjs (servers of
+// their own: auth, CORS, limits, drain, 100k frames), contract.test.mjs, adversarial.test.mjs (the corpus
+// in corpus/) and lint.test.mjs with node's test runner (spec reporter, two files at a time), and always
+// stops the server. Exits non-zero when a test fails. --sanitized (a server built with ASan/UBSan, as
+// CMakeLists.txt passes when LEMMM_SANITIZE is set) widens the time bounds of servers.test.mjs and its
+// bound on the server's peak memory, which sanitizers inflate.
 // Requires `npm ci` in this directory first.
 import { spawn } from 'node:child_process';
 import { existsSync } from 'node:fs';
@@ -16,14 +20,15 @@ const here = path.dirname(fileURLToPath(import.meta.url));
 
 function usage(msg) {
   if (msg) console.error(`run.mjs: ${msg}`);
-  console.error('usage: node run.mjs --server PATH [--max-body-bytes N] [--timeout SECONDS] [-- NODE_TEST_ARGS...]\n       (PATH may also be given as LEMMM_SERVER)');
+  console.error('usage: node run.mjs --server PATH [--max-body-bytes N] [--timeout SECONDS] [--sanitized] [-- NODE_TEST_ARGS...]\n       (PATH may also be given as LEMMM_SERVER)');
   process.exit(2);
 }
 
 const argv = process.argv.slice(2);
 let server = process.env.LEMMM_SERVER;
-let maxBodyBytes = 262144;
+let maxBodyBytes = null; // lib/server.mjs DEFAULT_MAX_BODY_BYTES (4 MiB)
 let timeoutS = 240;
+let sanitized = false;
 const extra = [];
 for (let i = 0; i < argv.length; ++i) {
   const a = argv[i];
@@ -34,6 +39,7 @@ for (let i = 0; i < argv.length; ++i) {
   else if (a.startsWith('--server=')) server = a.slice('--server='.length);
   else if (a === '--max-body-bytes') maxBodyBytes = Number(value());
   else if (a === '--timeout') timeoutS = Number(value());
+  else if (a === '--sanitized') sanitized = true;
   else usage(`unknown argument ${a}`);
 }
 if (!server) usage('no server binary (--server PATH or LEMMM_SERVER)');
@@ -44,7 +50,8 @@ if (!existsSync(path.join(here, 'node_modules', 'ajv')) || !existsSync(path.join
   process.exit(2);
 }
 
-const { startServer } = await import('./lib/server.mjs');
+const { startServer, DEFAULT_MAX_BODY_BYTES } = await import('./lib/server.mjs');
+maxBodyBytes ??= DEFAULT_MAX_BODY_BYTES;
 
 let srv;
 try {
@@ -58,11 +65,11 @@ console.log(`# testing ${srv.baseUrl} (pid ${srv.pid}, --threads 2 --max-body-by
 
 const child = spawn(
   process.execPath,
-  ['--test', '--test-reporter=spec', '--test-concurrency=2', ...extra, 'lint.test.mjs', 'contract.test.mjs'],
+  ['--test', '--test-reporter=spec', '--test-concurrency=2', ...extra, 'servers.test.mjs', 'contract.test.mjs', 'adversarial.test.mjs', 'lint.test.mjs'],
   {
     cwd: here,
     stdio: 'inherit',
-    env: { ...process.env, LEMMM_BASE_URL: srv.baseUrl, LEMMM_MAX_BODY_BYTES: String(maxBodyBytes), LEMMM_THREADS: '2', LEMMM_SERVER: server },
+    env: { ...process.env, LEMMM_BASE_URL: srv.baseUrl, LEMMM_MAX_BODY_BYTES: String(maxBodyBytes), LEMMM_THREADS: '2', LEMMM_SERVER: server, LEMMM_CONTRACT_SANITIZED: sanitized ? '1' : '0' },
   },
 );
 

@@ -25,3 +25,30 @@ export async function serverForTests() {
   const s = await startServer({ server: process.env.LEMMM_SERVER });
   return { ...s, threads: 2 };
 }
+
+const BLOCKS = ['coordinates', 'speeds', 'torques'];
+
+/** The first n frames of the bundled trial (every series cut to n values). */
+export function sliceTrial(n, extra = {}) {
+  const out = { ...TRIAL, time: TRIAL.time.slice(0, n) };
+  for (const b of BLOCKS) out[b] = Object.fromEntries(Object.entries(TRIAL[b]).map(([c, v]) => [c, v.slice(0, n)]));
+  return { ...out, ...extra };
+}
+
+/**
+ * The bundled trial repeated until it has `frames` frames: repeat r is the trial with its times shifted by
+ * r times (its duration + one time step), so that time stays strictly increasing with the trial's steps.
+ */
+export function repeatTrial(frames, extra = {}) {
+  const n = TRIAL.time.length;
+  const shift = TRIAL.time[n - 1] - TRIAL.time[0] + (TRIAL.time[1] - TRIAL.time[0]);
+  const out = { ...TRIAL, time: new Array(frames) };
+  for (const b of BLOCKS) out[b] = Object.fromEntries(Object.keys(TRIAL[b]).map((c) => [c, new Array(frames)]));
+  for (let i = 0; i < frames; ++i) {
+    const r = Math.floor(i / n);
+    const j = i - r * n;
+    out.time[i] = TRIAL.time[j] + r * shift;
+    for (const b of BLOCKS) for (const c of Object.keys(TRIAL[b])) out[b][c][i] = TRIAL[b][c][j];
+  }
+  return { ...out, ...extra };
+}

@@ -107,37 +107,74 @@ export function requestSchemaValidator(method, urlPath) {
   return validatorFor(media.schema, `request:${method}:${urlPath}`);
 }
 
+const COMPUTE_PATHS = ['/geometry', '/muscle-state', '/forces'];
+/** The status code of each of components/responses. */
+export const COMPONENT_STATUS = {
+  MalformedJson: '400', BadRequest: '400', Unauthorized: '401', PreflightForbidden: '403', OptionsAnswer: '204', NotFound: '404',
+  MethodNotAllowed: '405', RequestTimeout: '408', LengthRequired: '411', PayloadTooLarge: '413', UriTooLong: '414',
+  UnsupportedMediaType: '415', InvalidTrial: '422', InternalError: '500', ServiceUnavailable: '503',
+};
+const resp = (name) => ({ name, response: SPEC.components.responses[name] });
+
+/**
+ * The responses the contract allows for METHOD PATH, keyed by status code: {code: {name, response}}.
+ * For an operation, its own responses; for requests that match no operation, the answers the spec
+ * describes once in components/responses ("Answers outside the operations" in info.description).
+ * Any request may also be answered BadRequest (400, not valid HTTP/1.1) or UriTooLong (414).
+ */
+export function allowedResponses(method, urlPath) {
+  const m = method.toUpperCase();
+  const p = urlPath.split('?')[0];
+  const known = Object.hasOwn(SPEC.paths ?? {}, p);
+  const out = {};
+  let where;
+  const op = operationFor(m, p);
+  if (!/^[A-Z]+$/.test(m) || !METHODS.includes(m.toLowerCase())) {
+    where = `a request with the method token ${JSON.stringify(method)} (not HTTP/1.1: components/responses/BadRequest)`;
+  } else if (op) {
+    for (const [code, r] of Object.entries(op.responses)) out[code] = { name: `${m} ${p} ${code}`, response: r };
+    where = `${m} ${p}`;
+  } else {
+    if (m === 'OPTIONS') {
+      out[204] = resp('OptionsAnswer');
+      out[403] = resp('PreflightForbidden');
+    }
+    if (known) {
+      if (m !== 'OPTIONS') out[405] = resp('MethodNotAllowed');
+      if ((m === 'GET' || m === 'HEAD') && COMPUTE_PATHS.includes(p)) out[401] = resp('Unauthorized');
+    } else {
+      out[404] = resp('NotFound');
+    }
+    if (m === 'POST') out[411] = resp('LengthRequired');
+    where = `${m} ${p}, which no operation lists (components/responses: ${Object.values(out).map((r) => r.name).join(', ')})`;
+  }
+  out[400] ??= resp('BadRequest');
+  out[414] ??= resp('UriTooLong');
+  return { where, responses: out };
+}
+
 /**
  * Checks one exchange against the contract; returns a list of problems (empty when it conforms) and the
- * parsed body. `res` = {status, contentType, text, headers (Headers)}.
+ * parsed body. `res` = {status, contentType, text, headers (Headers)}. `lenientHeaders`: names of required
+ * headers whose absence is not reported (for known server bugs that a test reports separately).
  */
-export function checkResponse(method, urlPath, res) {
+export function checkResponse(method, urlPath, res, { lenientHeaders = [] } = {}) {
   const problems = [];
-  const op = operationFor(method, urlPath);
-  let responses;
-  let where;
-  if (op) {
-    responses = op.responses;
-    where = `${method.toUpperCase()} ${urlPath}`;
-  } else {
-    // Unknown path or method: the contract says 404 with the NotFound problem; a POST without
-    // Content-Length or with Transfer-Encoding is refused (411) before routing, on any path.
-    responses = { 404: SPEC.components.responses.NotFound };
-    if (method.toUpperCase() === 'POST') responses[411] = SPEC.components.responses.LengthRequired;
-    where = `unmatched route ${method.toUpperCase()} ${urlPath} (components/responses/NotFound${method.toUpperCase() === 'POST' ? ', LengthRequired' : ''})`;
-  }
+  const { where, responses } = allowedResponses(method, urlPath);
   const code = String(res.status);
-  const response = deref(responses[code] ?? responses[`${code[0]}XX`] ?? responses.default);
+  const entry = responses[code] ?? responses[`${code[0]}XX`] ?? responses.default;
+  const response = deref(entry?.response);
   if (!response) {
     problems.push(`${where}: status ${code} is not documented (documented: ${Object.keys(responses).join(', ')})`);
     return { problems, body: undefined };
   }
-  // Documented headers present in the response must match their schemas.
+  const lenient = lenientHeaders.map((h) => h.toLowerCase());
+  // Documented headers: the required ones must be there, and every one present must match its schema.
   for (const [name, h0] of Object.entries(response.headers ?? {})) {
     const h = deref(h0);
     const value = res.headers?.get(name);
     if (value === null || value === undefined) {
-      if (h.required) problems.push(`${where} ${code}: header ${name} is required`);
+      if (h.required && !lenient.includes(name.toLowerCase())) problems.push(`${where} ${code}: header ${name} is required`);
       continue;
     }
     if (h.schema) {
@@ -176,6 +213,21 @@ export function checkResponse(method, urlPath, res) {
   return { problems, body };
 }
 
+/** Every response object of the spec: [{where, status, response}] (operations' responses and components/responses). */
+export function allResponses() {
+  const out = [];
+  for (const [p, item] of Object.entries(SPEC.paths)) {
+    for (const m of METHODS) {
+      for (const [status, r] of Object.entries(item[m]?.responses ?? {})) out.push({ where: `${m.toUpperCase()} ${p} ${status}`, status, response: deref(r) });
+    }
+  }
+  for (const [name, r] of Object.entries(SPEC.components.responses ?? {})) {
+    const status = COMPONENT_STATUS[name];
+    out.push({ where: `components/responses/${name}`, status, response: r });
+  }
+  return out;
+}
+
 /** Every request example of every operation: [{method, path, name, value}]. */
 export function requestExamples() {
   const out = [];
@@ -195,7 +247,8 @@ export function requestExamples() {
 export function responseExamples() {
   const out = [];
   const visit = (method, p, responses) => {
-    for (const [status, r0] of Object.entries(responses)) {
+    for (const [key, r0] of Object.entries(responses)) {
+      const status = method === 'ANY' ? COMPONENT_STATUS[key] : key;
       const r = deref(r0);
       for (const [media, mt] of Object.entries(r.content ?? {})) {
         if (mt.example !== undefined) out.push({ method, path: p, status, media, name: 'example', example: { value: mt.example }, schema: mt.schema });

@@ -9,7 +9,9 @@ import path from 'node:path';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 
-export const DEFAULT_MAX_BODY_BYTES = 262144; // larger than the bundled trial (~11 KB), smaller than 300 KB
+// Large enough for the adversarial corpus's million-element series (about 2 MB as JSON), small enough
+// that its over-the-limit bodies (5 MiB) stay cheap; far below the server's own default (64 MiB).
+export const DEFAULT_MAX_BODY_BYTES = 4 * 1024 * 1024;
 
 function freePort() {
   return new Promise((resolve, reject) => {
@@ -44,17 +46,27 @@ async function waitHealthy(baseUrl, child, deadlineMs) {
 }
 
 /**
- * @param {{server: string, threads?: number, maxBodyBytes?: number, startTimeoutMs?: number}} opts
- * @returns {Promise<{baseUrl: string, port: number, pid: number, maxBodyBytes: number, log: () => string, stop: () => Promise<void>}>}
+ * @param {{server: string, threads?: number|null, maxBodyBytes?: number|null, args?: string[], env?: Record<string,string>, startTimeoutMs?: number}} opts
+ *   threads / maxBodyBytes null: the server's own default (the flag is not passed); args: more flags;
+ *   env: more environment variables (e.g. LEMMM_AUTH_TOKEN).
+ * @returns {Promise<{baseUrl: string, port: number, pid: number, maxBodyBytes: number|null, log: () => string,
+ *   logLines: () => object[], kill: (signal?: string) => void, exited: Promise<{code: number|null, signal: string|null}>,
+ *   stop: () => Promise<void>}>}
  */
-export async function startServer({ server, threads = 2, maxBodyBytes = DEFAULT_MAX_BODY_BYTES, startTimeoutMs = 15000 }) {
+export async function startServer({ server, threads = 2, maxBodyBytes = DEFAULT_MAX_BODY_BYTES, args: extraArgs = [], env = {}, startTimeoutMs = 15000 }) {
   if (!server) throw new Error('no server binary: pass --server PATH or set LEMMM_SERVER');
   if (!existsSync(server)) throw new Error(`server binary not found: ${server}`);
   let lastError;
   for (let attempt = 0; attempt < 3; ++attempt) {
     const port = await freePort();
-    const args = ['--port', String(port), '--threads', String(threads), '--max-body-bytes', String(maxBodyBytes), '--host', '127.0.0.1'];
-    const child = spawn(server, args, { stdio: ['ignore', 'ignore', 'pipe'] });
+    const args = ['--port', String(port), '--host', '127.0.0.1'];
+    if (threads !== null) args.push('--threads', String(threads));
+    if (maxBodyBytes !== null) args.push('--max-body-bytes', String(maxBodyBytes));
+    args.push(...extraArgs);
+    // The server reads LEMMM_* variables (limits, token, ...): it gets only those passed in `env`, so that
+    // the tests' own environment (LEMMM_MAX_BODY_BYTES from run.mjs, a developer's token) cannot change it.
+    const baseEnv = Object.fromEntries(Object.entries(process.env).filter(([k]) => !k.startsWith('LEMMM_')));
+    const child = spawn(server, args, { stdio: ['ignore', 'ignore', 'pipe'], env: { ...baseEnv, ...env } });
     const lines = [];
     let partial = '';
     child.stderr.setEncoding('utf8');
@@ -77,15 +89,19 @@ export async function startServer({ server, threads = 2, maxBodyBytes = DEFAULT_
       stdio: 'ignore',
     });
     watchdog.unref();
-    const exited = new Promise((resolve) => child.once('exit', resolve));
+    const exited = new Promise((resolve) => child.once('exit', (code, signal) => resolve({ code, signal })));
     let stopped = false;
     const stop = async () => {
       if (stopped) return;
       stopped = true;
       if (child.exitCode === null && child.signalCode === null) {
+        // SIGTERM drains, and an idle kept-alive connection (fetch keeps them) holds the exit for up to
+        // --keep-alive-timeout-s: a second SIGTERM soon after ends the drain at once (exit status 1).
         child.kill('SIGTERM');
+        const again = setTimeout(() => child.kill('SIGTERM'), 300);
         const t = setTimeout(() => child.kill('SIGKILL'), 3000);
         await exited;
+        clearTimeout(again);
         clearTimeout(t);
       }
       try { process.kill(watchdog.pid, 'SIGTERM'); } catch { /* already gone */ }
@@ -108,6 +124,10 @@ export async function startServer({ server, threads = 2, maxBodyBytes = DEFAULT_
       pid: child.pid,
       maxBodyBytes,
       log: () => [...lines, partial].join('\n'),
+      /** The log's JSON lines, parsed (lines that are not JSON are skipped). */
+      logLines: () => [...lines, partial].flatMap((l) => { try { return [JSON.parse(l)]; } catch { return []; } }),
+      kill: (signal = 'SIGTERM') => child.kill(signal),
+      exited,
       stop: async () => {
         await stop();
         process.removeListener('exit', onExit);

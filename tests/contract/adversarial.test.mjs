@@ -1,0 +1,96 @@
+// Sends every request of the adversarial corpus (corpus/adversarial.mjs) to the shared server, each on a
+// socket of its own: the answer must conform to the contract (lib/client.mjs checks status, media type,
+// headers and body schema) and be what the case expects (status, problem title, pointers), and the server
+// must still answer GET /healthz with 200 afterwards. A last test checks, from /metrics, that nothing in
+// the corpus made the server answer 5xx.
+import assert from 'node:assert/strict';
+import { after, before, describe, test } from 'node:test';
+
+import { CORPUS } from './corpus/adversarial.mjs';
+import { makeClient } from './lib/client.mjs';
+import { serverForTests } from './lib/context.mjs';
+
+let server;
+let api;
+
+before(async () => {
+  server = await serverForTests();
+  api = makeClient(server.baseUrl);
+});
+after(async () => {
+  await server?.stop();
+});
+
+const value = (v) => (typeof v === 'function' ? v() : v);
+const statusText = (s) => (Array.isArray(s) ? s.join(' or ') : String(s));
+
+async function send(c) {
+  const lenientHeaders = c.noRequestId ? ['X-Request-Id'] : [];
+  const opts = { lenientHeaders, waitClose: c.expect.closes ? 3000 : 0, check: false };
+  if (c.raw !== undefined) return api.raw(c.method, c.path, value(c.raw), opts);
+  const headers = { ...(c.headers ?? {}) };
+  const body = value(c.body);
+  if (c.method === 'POST' && body !== undefined && !('content-type' in headers)) headers['content-type'] = 'application/json';
+  return api.send(c.method, c.path, { headers, body, contentLength: c.contentLength, ...opts });
+}
+
+/** How many answers with a 5xx status /metrics has counted (every route). */
+async function serverErrors() {
+  const res = await api.get('/metrics');
+  return [...res.text.matchAll(/^lemmm_http_requests_total\{route="[^"]*",status="5\d\d"\} (\d+)$/gm)].reduce((n, m) => n + Number(m[1]), 0);
+}
+
+describe(`the adversarial corpus (${CORPUS.length} requests)`, () => {
+  let errorsBefore;
+  before(async () => {
+    errorsBefore = await serverErrors();
+  });
+
+  test('the corpus is large and its names are unique', () => {
+    assert.ok(CORPUS.length >= 45, `${CORPUS.length} cases`);
+    assert.equal(new Set(CORPUS.map((c) => c.name)).size, CORPUS.length);
+    for (const c of CORPUS) assert.ok(c.expect && c.expect.status !== undefined, `${c.name}: no expected status`);
+  });
+
+  const answers = new Map();
+  for (const c of CORPUS) {
+    const title = `${c.method || '(none)'} ${c.path.slice(0, 40)}${c.path.length > 40 ? '...' : ''}: ${c.name} → ${statusText(c.expect.status)}${c.expect.title ? ` ${c.expect.title}` : ''}`;
+    test(title, c.todo ? { todo: c.todo } : {}, async () => {
+      const res = await send(c);
+      answers.set(c, res);
+      assert.deepEqual(res.problems, [], `the answer (${res.status}) breaks the contract: ${res.text.slice(0, 200)}`);
+      const e = c.expect;
+      const statuses = Array.isArray(e.status) ? e.status : [e.status];
+      assert.ok(statuses.includes(res.status), `answered ${res.status}, expected ${statusText(e.status)}: ${res.text.slice(0, 300)}`);
+      if (res.status >= 400 && c.method.toUpperCase() !== 'HEAD') {
+        assert.equal(res.contentType, 'application/problem+json');
+        assert.equal(res.body.status, res.status, 'the problem repeats the status');
+      }
+      if (e.title) assert.ok(res.body.title.includes(e.title), `title ${JSON.stringify(res.body.title)}, expected ${JSON.stringify(e.title)}`);
+      if (e.pointers) assert.deepEqual(res.body.errors.map((x) => x.pointer), e.pointers);
+      if (e.pointer) assert.ok(res.body.errors.some((x) => x.pointer === e.pointer), `no error at ${e.pointer}: ${JSON.stringify(res.body.errors).slice(0, 300)}`);
+      if (e.allow) assert.equal(res.headers.get('allow'), e.allow);
+      if (e.closes) assert.ok(res.closed, 'the server closes the connection after this answer');
+      if (e.withinMs) assert.ok(res.elapsedMs <= e.withinMs, `answered after ${res.elapsedMs} ms`);
+      const health = await api.get('/healthz');
+      assert.equal(health.status, 200);
+      assert.equal(health.body.status, 'ok');
+    });
+    if (c.noRequestId) {
+      test(`${c.name}: the answer carries X-Request-Id`, { todo: `server bug: ${c.noRequestId}` }, () => {
+        const res = answers.get(c);
+        assert.ok(res, 'the case itself did not get an answer');
+        assert.match(res.headers.get('x-request-id') ?? '', /^[A-Za-z0-9._:-]{1,128}$/);
+      });
+    }
+  }
+
+  test('the server answered 5xx only where the corpus knows of a bug, and is healthy', async () => {
+    const fivexx = [...answers].filter(([, res]) => res.status >= 500);
+    for (const [c, res] of fivexx) assert.ok(c.todo, `${c.name}: answered ${res.status} (${res.text.slice(0, 200)})`);
+    // Nothing else (no /healthz between the cases, no request the corpus did not see) was a 5xx.
+    assert.equal(await serverErrors() - errorsBefore, fivexx.length, 'lemmm_http_requests_total counted other 5xx answers during the corpus');
+    const health = await api.get('/healthz');
+    assert.equal(health.status, 200);
+  });
+});

@@ -1,0 +1,234 @@
+// The adversarial corpus: requests a client should never send, each with the answer the contract
+// promises. adversarial.test.mjs sends every one to the shared server (started by run.mjs with
+// --max-body-bytes 4 MiB and the default --max-frames 100000), checks the answer against the contract
+// (lib/client.mjs) and against `expect` below, then checks that GET /healthz still answers 200.
+//
+// A case is {name, method, path, ...how, expect, ...}:
+//   how:     body (string | Buffer | () => string|Buffer, sent with Content-Length unless `headers`
+//            say otherwise; Content-Type application/json unless `headers` give one or null), headers,
+//            contentLength (a number to announce instead of the body's length; null: no Content-Length),
+//            or raw (the whole request, string | Buffer | () => ..., sent as is on a socket of its own).
+//   expect:  status (a number, or a list of acceptable ones), title (a substring of the problem's title),
+//            pointers (the exact list of errors[].pointer), pointer (one of them), allow (the Allow
+//            header), closes (the server closes the connection after the answer), withinMs.
+//   todo:    a known deviation from the contract (the server's actual answer is described): the case
+//            runs and reports, without failing the suite, until the server is fixed.
+import { readFileSync } from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import zlib from 'node:zlib';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const TRIAL_TEXT = readFileSync(path.resolve(here, '../../../data/trials/winter_gait.json'), 'utf8');
+const TRIAL = JSON.parse(TRIAL_TEXT);
+
+const MiB = 1024 * 1024;
+const bytes = (...parts) => Buffer.concat(parts.map((p) => (typeof p === 'string' ? Buffer.from(p, 'utf8') : Buffer.from(p))));
+const zeros = (n) => `[${new Array(n).fill(0).join(',')}]`;
+const ONE_FRAME = '"coordinates":{"knee_angle":[-0.5]},"speeds":{"knee_angle":[0]}';
+
+
+export const CORPUS = [
+  // ------------------------------------------------------------------ malformed JSON: 400 at the pointer where parsing broke
+  { name: 'truncated JSON inside the time array', method: 'POST', path: '/forces', body: '{"time": [0, 0.1', expect: { status: 400, title: 'Malformed JSON', pointers: ['/time/2'] } },
+  { name: 'truncated JSON inside a key', method: 'POST', path: '/forces', body: '{"ti', expect: { status: 400, title: 'Malformed JSON', pointers: [''] } },
+  { name: 'truncated JSON after a colon', method: 'POST', path: '/geometry', body: '{"time":', expect: { status: 400, title: 'Malformed JSON', pointers: ['/time'] } },
+  { name: 'an unquoted key', method: 'POST', path: '/geometry', body: '{time: [0]}', expect: { status: 400, title: 'Malformed JSON', pointers: [''] } },
+  { name: 'single-quoted strings', method: 'POST', path: '/geometry', body: "{'time': [0]}", expect: { status: 400, title: 'Malformed JSON', pointers: [''] } },
+  { name: 'a trailing comma in an object', method: 'POST', path: '/geometry', body: '{"time":[0],}', expect: { status: 400, title: 'Malformed JSON', pointers: ['/time'] } },
+  { name: 'a trailing comma in an array', method: 'POST', path: '/geometry', body: '{"time":[0,],"outputs":[]}', expect: { status: 400, title: 'Malformed JSON', pointers: ['/time/1'] } },
+  { name: 'a comment', method: 'POST', path: '/geometry', body: '{"time":[0] /* frames */}', expect: { status: 400, title: 'Malformed JSON', pointers: ['/time'] } },
+  { name: 'a NaN literal in a coordinate series', method: 'POST', path: '/geometry', body: '{"time":[0,0.1],"coordinates":{"knee_angle":[0,NaN]}}', expect: { status: 400, title: 'Malformed JSON', pointers: ['/coordinates/knee_angle/1'] } },
+  { name: 'an Infinity literal in time', method: 'POST', path: '/geometry', body: '{"time":[0, Infinity]}', expect: { status: 400, title: 'Malformed JSON', pointers: ['/time/1'] } },
+  { name: 'a -Infinity literal in time', method: 'POST', path: '/geometry', body: '{"time":[0, -Infinity]}', expect: { status: 400, title: 'Malformed JSON', pointers: ['/time/1'] } },
+  { name: 'a -Infinity literal in a torque series', method: 'POST', path: '/forces', body: '{"time":[0],"torques":{"knee_angle":[-Infinity]}}', expect: { status: 400, title: 'Malformed JSON', pointers: ['/torques/knee_angle/0'] } },
+  { name: 'invalid UTF-8 bytes (FF FE) inside a string', method: 'POST', path: '/geometry', body: bytes('{"time":[0],"outputs":["mt_', [0xff, 0xfe], '"]}'), expect: { status: 400, title: 'Malformed JSON', pointers: ['/outputs/0'] } },
+  { name: 'invalid UTF-8 bytes (C3 28) inside a key', method: 'POST', path: '/geometry', body: bytes('{"time":[0],"k', [0xc3, 0x28], '":1}'), expect: { status: 400, title: 'Malformed JSON', pointers: ['/time'] } },
+  { name: 'an overlong UTF-8 encoding (C0 AF) inside a string', method: 'POST', path: '/geometry', body: bytes('{"time":[0],"outputs":["a', [0xc0, 0xaf], '"]}'), expect: { status: 400, title: 'Malformed JSON', pointers: ['/outputs/0'] } },
+  { name: 'an encoded surrogate (ED A0 80) as a key', method: 'POST', path: '/geometry', body: bytes('{"time":[0],"', [0xed, 0xa0, 0x80], '":1}'), expect: { status: 400, title: 'Malformed JSON', pointers: ['/time'] } },
+  { name: 'a lone surrogate escape', method: 'POST', path: '/geometry', body: '{"time":[0],"x":"\\ud800"}', expect: { status: 400, title: 'Malformed JSON', pointers: ['/x'] } },
+  { name: 'a NUL byte inside a string', method: 'POST', path: '/geometry', body: '{"time":[0],"x":"a\u0000b"}', expect: { status: 400, title: 'Malformed JSON', pointers: ['/x'] } },
+  { name: 'a NUL byte between two tokens', method: 'POST', path: '/geometry', body: '{"time":[0\u0000]}', expect: { status: 400, title: 'Malformed JSON', pointers: ['/time/1'] } },
+  {
+    name: 'a NUL byte and garbage after a complete JSON value',
+    method: 'POST',
+    path: '/forces',
+    body: `{"time":[0],${ONE_FRAME},"torques":{"knee_angle":[5]}}\u0000garbage`,
+    expect: { status: 400, title: 'Malformed JSON', pointers: [''] },
+  },
+  { name: 'garbage after a complete JSON value', method: 'POST', path: '/geometry', body: '{"time":[0]} x', expect: { status: 400, title: 'Malformed JSON', pointers: [''] } },
+  { name: 'a body of whitespace only', method: 'POST', path: '/geometry', body: ' \n\t\r ', expect: { status: 400, title: 'Malformed JSON', pointers: [''] } },
+  { name: 'an empty body (Content-Length: 0)', method: 'POST', path: '/muscle-state', body: '', expect: { status: 400, title: 'Malformed JSON', pointers: [''] } },
+
+  // ------------------------------------------------------------------ nesting: 400 beyond 32 levels
+  { name: '100000 nested arrays', method: 'POST', path: '/forces', body: () => '['.repeat(100000), expect: { status: 400, title: 'JSON nested too deeply', pointers: ['/0'.repeat(32)] } },
+  { name: '100000 nested objects', method: 'POST', path: '/forces', body: () => '{"a":'.repeat(100000), expect: { status: 400, title: 'JSON nested too deeply', pointers: ['/a'.repeat(32)] } },
+  { name: '40 nested arrays inside a valid trial', method: 'POST', path: '/geometry', body: `{"time":[0],"options":{"x":${'['.repeat(40)}${']'.repeat(40)}}}`, expect: { status: 400, title: 'JSON nested too deeply', pointers: [`/options/x${'/0'.repeat(30)}`] } },
+  { name: 'exactly 32 levels (accepted as JSON: not a trial)', method: 'POST', path: '/geometry', body: `${'['.repeat(32)}${']'.repeat(32)}`, expect: { status: 422, pointers: [''] } },
+  {
+    name: 'deep nesting after a number beyond double range',
+    method: 'POST',
+    path: '/geometry',
+    body: () => `{"time":[1e400],"a":${'['.repeat(100000)}`,
+    // 32 levels are allowed: the object and 31 arrays; the pointer names the innermost allowed array.
+    expect: { status: 400, title: 'JSON nested too deeply', pointers: [`/a${'/0'.repeat(31)}`] },
+  },
+
+  // ------------------------------------------------------------------ numbers beyond double range: 422
+  { name: '1e400 in time', method: 'POST', path: '/geometry', body: '{"time":[0,1e400]}', expect: { status: 422, title: 'The trial is not valid', pointers: ['/time/1'] } },
+  { name: '-1e400 in a torque series', method: 'POST', path: '/forces', body: '{"time":[0],"torques":{"knee_angle":[-1e400]}}', expect: { status: 422, pointers: ['/torques/knee_angle/0'] } },
+  { name: '1e400 and -1e400 in one series (both listed)', method: 'POST', path: '/geometry', body: '{"time":[0, 1e400, -1e400]}', expect: { status: 422, pointers: ['/time/1', '/time/2'] } },
+
+  // ------------------------------------------------------------------ duplicate keys: 422 at the repeated key
+  { name: 'a duplicate key at the top level', method: 'POST', path: '/forces', body: '{"time":[0],"time":[1],"torques":{"knee_angle":[1]}}', expect: { status: 422, title: 'The trial is not valid', pointers: ['/time'] } },
+  { name: 'a duplicate key inside coordinates', method: 'POST', path: '/forces', body: `{"time":[0],"coordinates":{"knee_angle":[0],"knee_angle":[0]},"torques":{"knee_angle":[1]}}`, expect: { status: 422, pointers: ['/coordinates/knee_angle'] } },
+  { name: 'a duplicate key inside options.criterion', method: 'POST', path: '/forces', body: '{"time":[0],"torques":{"knee_angle":[1]},"options":{"criterion":{"type":"stress","type":"minmax"}}}', expect: { status: 422, pointers: ['/options/criterion/type'] } },
+  { name: 'two duplicate keys (each listed)', method: 'POST', path: '/geometry', body: '{"time":[0],"a":[1],"a":[2],"b":1,"b":2}', expect: { status: 422, pointers: ['/a', '/b'] } },
+
+  // ------------------------------------------------------------------ wrong types: 422 at the value
+  { name: 'time as a string', method: 'POST', path: '/geometry', body: '{"time":"0,1"}', expect: { status: 422, pointers: ['/time'] } },
+  { name: 'time as an object', method: 'POST', path: '/geometry', body: '{"time":{"0":1}}', expect: { status: 422, pointers: ['/time'] } },
+  { name: 'time null', method: 'POST', path: '/geometry', body: '{"time":null}', expect: { status: 422, pointers: ['/time'] } },
+  { name: 'a boolean in time', method: 'POST', path: '/geometry', body: '{"time":[0,true]}', expect: { status: 422, pointers: ['/time/1'] } },
+  { name: 'a coordinate as an object', method: 'POST', path: '/geometry', body: '{"time":[0,0.1],"coordinates":{"knee_angle":{"a":1}}}', expect: { status: 422, pointers: ['/coordinates/knee_angle'] } },
+  { name: 'numbers as strings in two series', method: 'POST', path: '/geometry', body: '{"time":[0,0.1],"coordinates":{"knee_angle":[0,"0.1"]},"speeds":{"knee_angle":[0,"2"]}}', expect: { status: 422, pointers: ['/coordinates/knee_angle/1', '/speeds/knee_angle/1'] } },
+  { name: 'a torque series as a string', method: 'POST', path: '/forces', body: '{"time":[0],"torques":{"knee_angle":"5"}}', expect: { status: 422, pointers: ['/torques/knee_angle'] } },
+  { name: 'a nested array in a torque series', method: 'POST', path: '/forces', body: '{"time":[0],"torques":{"knee_angle":[[1]]}}', expect: { status: 422, pointers: ['/torques/knee_angle/0'] } },
+  { name: 'speeds as a string', method: 'POST', path: '/geometry', body: '{"time":[0],"speeds":"fast"}', expect: { status: 422, pointers: ['/speeds'] } },
+  { name: 'outputs as a string', method: 'POST', path: '/geometry', body: '{"time":[0],"outputs":"mt_length"}', expect: { status: 422, pointers: ['/outputs'] } },
+  { name: 'null in outputs', method: 'POST', path: '/geometry', body: '{"time":[0],"outputs":[null]}', expect: { status: 422, pointers: ['/outputs/0'] } },
+  { name: 'options as an array', method: 'POST', path: '/forces', body: '{"time":[0],"torques":{"knee_angle":[5]},"options":[1]}', expect: { status: 422, pointers: ['/options'] } },
+  { name: 'reserves as a number', method: 'POST', path: '/forces', body: '{"time":[0],"torques":{"knee_angle":[1]},"options":{"reserves":5}}', expect: { status: 422, pointers: ['/options/reserves'] } },
+  { name: 'units.angle as a number', method: 'POST', path: '/geometry', body: '{"time":[0],"units":{"angle":5}}', expect: { status: 422, pointers: ['/units/angle'] } },
+  { name: 'units as an array', method: 'POST', path: '/geometry', body: '{"time":[0],"units":[]}', expect: { status: 422, pointers: ['/units'] } },
+  { name: 'foot_angles as a boolean', method: 'POST', path: '/geometry', body: '{"time":[0],"foot_angles":true}', expect: { status: 422, pointers: ['/foot_angles'] } },
+  { name: 'wrong types everywhere at once (all listed)', method: 'POST', path: '/geometry', body: '{"time":[0,0.1],"coordinates":{"knee_angle":{"a":1}},"units":{"angle":5},"options":[1],"outputs":"x"}', expect: { status: 422, pointers: ['/units/angle', '/coordinates/knee_angle', '/outputs', '/options'] } },
+  { name: 'a top-level array', method: 'POST', path: '/geometry', body: '[{"time":[0]}]', expect: { status: 422, pointers: [''] } },
+  { name: 'a top-level string', method: 'POST', path: '/geometry', body: '"time"', expect: { status: 422, pointers: [''] } },
+  { name: 'a top-level number', method: 'POST', path: '/forces', body: '42', expect: { status: 422, pointers: [''] } },
+  { name: 'a top-level null', method: 'POST', path: '/muscle-state', body: 'null', expect: { status: 422, pointers: [''] } },
+
+  // ------------------------------------------------------------------ empty and mismatched series: 422
+  { name: 'an empty object', method: 'POST', path: '/geometry', body: '{}', expect: { status: 422, pointers: ['/time'] } },
+  { name: 'an empty time array', method: 'POST', path: '/geometry', body: '{"time":[]}', expect: { status: 422, pointers: ['/time'] } },
+  { name: 'an empty coordinate series', method: 'POST', path: '/geometry', body: '{"time":[0],"coordinates":{"knee_angle":[]}}', expect: { status: 422, pointers: ['/coordinates/knee_angle'] } },
+  { name: 'empty torques on /forces', method: 'POST', path: '/forces', body: '{"time":[0, 0.1],"torques":{}}', expect: { status: 422, pointers: ['/torques'] } },
+  {
+    name: 'mismatched series lengths (coordinates, speeds, torques)',
+    method: 'POST',
+    path: '/forces',
+    body: '{"time":[0,0.1,0.2],"coordinates":{"knee_angle":[0,0]},"speeds":{"knee_angle":[0,0,0,0]},"torques":{"hip_flexion":[1]}}',
+    expect: { status: 422, pointers: ['/coordinates/knee_angle', '/speeds/knee_angle', '/torques/hip_flexion'] },
+  },
+
+  // ------------------------------------------------------------------ size: frames and bytes
+  { name: 'a time series of 1000000 numbers (2 MB)', method: 'POST', path: '/forces', body: () => `{"time":${zeros(1000000)},"torques":{"knee_angle":[1]}}`, expect: { status: 413, title: 'Too many frames', pointers: ['/time'] } },
+  { name: 'a time series of 100001 numbers', method: 'POST', path: '/geometry', body: () => `{"time":[${Array.from({ length: 100001 }, (_, i) => i / 100).join(',')}]}`, expect: { status: 413, title: 'Too many frames', pointers: ['/time'] } },
+  {
+    name: 'a coordinate of 1000000 numbers with the 69-frame time (2 MB, under --max-body-bytes)',
+    method: 'POST',
+    path: '/forces',
+    body: () => JSON.stringify({ ...TRIAL, coordinates: { ...TRIAL.coordinates, knee_angle: new Array(1000000).fill(0) } }),
+    expect: { status: 422, pointers: ['/coordinates/knee_angle'] },
+  },
+  { name: 'a body over the limit (5 MiB, Content-Length)', method: 'POST', path: '/forces', body: () => TRIAL_TEXT + ' '.repeat(5 * MiB), expect: { status: 413, title: 'Payload too large', closes: true } },
+  { name: 'a body over the limit (5 MiB, chunked)', method: 'POST', path: '/forces', headers: { 'transfer-encoding': 'chunked' }, body: () => [`${(5 * MiB).toString(16)}\r\n`, ' '.repeat(5 * MiB), '\r\n0\r\n\r\n'], expect: { status: 413, title: 'Payload too large' } },
+  { name: 'a gzip body that inflates beyond the limit (50 MiB of spaces in 50 KB)', method: 'POST', path: '/geometry', headers: { 'content-encoding': 'gzip' }, body: () => zlib.gzipSync(Buffer.alloc(50 * MiB, 32)), expect: { status: 413, title: 'Payload too large' } },
+  { name: 'a Content-Length of 10^23', method: 'POST', path: '/forces', contentLength: '99999999999999999999999', body: '{}', expect: { status: 413, title: 'Payload too large', closes: true } },
+  { name: 'a negative Content-Length', method: 'POST', path: '/forces', contentLength: '-5', body: '{}', expect: { status: [400, 413], closes: true } },
+  { name: 'a Content-Length that is not a number', method: 'POST', path: '/forces', contentLength: 'abc', body: '{}', expect: { status: 400 } },
+  {
+    name: 'two different Content-Length headers',
+    method: 'POST',
+    path: '/forces',
+    raw: 'POST /forces HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: 12\r\nContent-Length: 2\r\nConnection: close\r\n\r\n{"time":[0]}',
+    expect: { status: 400, title: 'Bad request' },
+  },
+  { name: 'a POST without Content-Length', method: 'POST', path: '/forces', contentLength: null, headers: { 'content-type': 'application/json' }, expect: { status: 411, title: 'Length required', withinMs: 2000 } },
+  { name: 'a POST without Content-Length to an unknown path', method: 'POST', path: '/nope', contentLength: null, expect: { status: 411, title: 'Length required' } },
+  { name: 'chunked and Content-Length together (refused: ambiguous framing)', method: 'POST', path: '/geometry', headers: { 'transfer-encoding': 'chunked', 'content-length': '100' }, body: '2\r\n{}\r\n0\r\n\r\n', expect: { status: 400, title: 'Bad request', closes: true } },
+  {
+    name: 'a chunked body with a chunk size that is not hexadecimal',
+    method: 'POST',
+    path: '/forces',
+    headers: { 'transfer-encoding': 'chunked' },
+    body: 'zz\r\n{}\r\n0\r\n\r\n',
+    expect: { status: 400 },
+  },
+
+  // ------------------------------------------------------------------ content type and encoding
+  { name: 'no Content-Type', method: 'POST', path: '/geometry', headers: { 'content-type': null }, body: '{"time":[0]}', expect: { status: 415, title: 'Unsupported media type' } },
+  { name: 'Content-Type text/plain', method: 'POST', path: '/geometry', headers: { 'content-type': 'text/plain' }, body: '{"time":[0]}', expect: { status: 415 } },
+  { name: 'Content-Type application/jsonx', method: 'POST', path: '/forces', headers: { 'content-type': 'application/jsonx' }, body: '{"time":[0]}', expect: { status: 415 } },
+  {
+    name: 'Content-Type multipart/form-data on a compute path',
+    method: 'POST',
+    path: '/muscle-state',
+    headers: { 'content-type': 'multipart/form-data; boundary=x' },
+    body: '--x\r\n\r\n{}\r\n--x--',
+    expect: { status: 415 },
+  },
+  {
+    name: 'Content-Type multipart/form-data on an unknown path',
+    method: 'POST',
+    path: '/upload',
+    headers: { 'content-type': 'multipart/form-data; boundary=x' },
+    body: '--x\r\n\r\n{}\r\n--x--',
+    expect: { status: 404, closes: true },
+  },
+  {
+    name: 'Content-Type multipart/form-data without a boundary',
+    method: 'POST',
+    path: '/forces',
+    headers: { 'content-type': 'multipart/form-data' },
+    body: '{"time":[0]}',
+    expect: { status: 415 },
+  },
+  { name: 'BOM-prefixed JSON (the BOM is ignored)', method: 'POST', path: '/geometry', body: `\ufeff{"time":[0],${ONE_FRAME},"outputs":["mt_length"]}`, expect: { status: 200 } },
+  { name: 'a gzip-compressed trial (Content-Encoding: gzip)', method: 'POST', path: '/geometry', headers: { 'content-encoding': 'gzip' }, body: () => zlib.gzipSync(`{"time":[0],${ONE_FRAME},"outputs":["mt_length"]}`), expect: { status: 200 } },
+  {
+    name: 'Content-Encoding: gzip on a body that is not gzip',
+    method: 'POST',
+    path: '/geometry',
+    headers: { 'content-encoding': 'gzip' },
+    body: '{"time":[0]}',
+    expect: { status: 400 },
+  },
+
+  // ------------------------------------------------------------------ routes and methods
+  { name: 'an unknown endpoint', method: 'GET', path: '/nope', expect: { status: 404, title: 'Not found' } },
+  { name: 'a POST with a trial to an unknown endpoint', method: 'POST', path: '/force', body: TRIAL_TEXT, expect: { status: 404 } },
+  { name: 'a trailing slash', method: 'POST', path: '/forces/', body: '{}', expect: { status: 404 } },
+  { name: 'a doubled slash', method: 'GET', path: '//healthz', expect: { status: 404 } },
+  { name: 'GET on a compute path', method: 'GET', path: '/forces', expect: { status: 405, title: 'Method not allowed', allow: 'POST, OPTIONS' } },
+  { name: 'DELETE on a compute path', method: 'DELETE', path: '/forces', expect: { status: 405, allow: 'POST, OPTIONS' } },
+  { name: 'POST to /healthz', method: 'POST', path: '/healthz', body: '{}', expect: { status: 405, allow: 'GET, HEAD, OPTIONS' } },
+  { name: 'PUT to /model', method: 'PUT', path: '/model', body: '{}', expect: { status: 405, allow: 'GET, HEAD, OPTIONS' } },
+  { name: 'PATCH to /metrics', method: 'PATCH', path: '/metrics', body: '{}', expect: { status: 405, allow: 'GET, HEAD, OPTIONS' } },
+  { name: 'HEAD on a compute path', method: 'HEAD', path: '/muscle-state', expect: { status: 405, allow: 'POST, OPTIONS' } },
+  {
+    name: 'TRACE on a compute path',
+    method: 'TRACE',
+    path: '/forces',
+    expect: { status: 405, allow: 'POST, OPTIONS' },
+  },
+
+  // ------------------------------------------------------------------ not HTTP/1.1: 400 (or 414)
+  { name: 'an unknown method token', method: 'FOO', path: '/', raw: 'FOO / HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n', expect: { status: 400, title: 'Bad request' } },
+  { name: 'a lower-case method', method: 'get', path: '/healthz', raw: 'get /healthz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n', expect: { status: 400, title: 'Bad request' } },
+  { name: 'header-only garbage', method: 'garbage', path: '', raw: 'garbage\r\n\r\n', expect: { status: 400, title: 'Bad request' } },
+  { name: 'an empty request line', method: '', path: '', raw: '\r\n\r\n', expect: { status: 400 } },
+  { name: 'a request line without a version', method: 'GET', path: '/healthz', raw: 'GET /healthz\r\n\r\n', expect: { status: 400 } },
+  { name: 'HTTP/2.0 in the request line', method: 'GET', path: '/healthz', raw: 'GET /healthz HTTP/2.0\r\nHost: x\r\nConnection: close\r\n\r\n', expect: { status: 400 } },
+  { name: 'a NUL byte in the request line', method: 'GET', path: '/he\u0000althz', raw: 'GET /he\u0000althz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n', expect: { status: 400 } },
+  { name: 'a request line with a 20000-byte URI', method: 'GET', path: `/${'a'.repeat(19999)}`, raw: () => `GET /${'a'.repeat(19999)} HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n`, expect: { status: 414, title: 'URI too long' } },
+  { name: 'a 7000-byte URI (within the limit)', method: 'GET', path: `/${'a'.repeat(6999)}`, expect: { status: 404 } },
+  { name: 'a 20000-byte header line', method: 'GET', path: '/healthz', raw: () => `GET /healthz HTTP/1.1\r\nHost: x\r\nX-Big: ${'a'.repeat(20000)}\r\nConnection: close\r\n\r\n`, expect: { status: 400 } },
+  {
+    name: 'a NUL byte in a header value',
+    method: 'GET',
+    path: '/healthz',
+    raw: 'GET /healthz HTTP/1.1\r\nHost: x\r\nX-A: a\u0000b\r\nConnection: close\r\n\r\n',
+    expect: { status: 400 },
+  },
+];
