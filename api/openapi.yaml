@@ -111,15 +111,19 @@ info:
     `errors` lists the offending parts of the request body as JSON pointers (RFC 6901) with a message.
     A request body is validated as a whole before anything is computed, so a 422 lists every problem of
     the trial (at most 50; `detail` gives the total). Nothing is partially computed and silently returned.
-    The checks come in this order: the request line and headers (400, 414); 411 for a POST with neither
+    The checks come in this order: the request line and headers (400, 414; also 400 for two
+    `Content-Length` headers, `Content-Length` with `Transfer-Encoding`, a `Transfer-Encoding` other than
+    `chunked`, or a NUL byte in a header, each closing the connection; 415 for an unsupported
+    `Content-Encoding` or a multipart body on a compute path); 411 for a POST, PUT or PATCH with neither
     `Content-Length` nor `Transfer-Encoding` (on any path, before routing); the route (404, 405); the
     token (401); the body's size, the bodies held at once, and its arrival (413, 503, 408); its
     Content-Type (415); its JSON (400, nesting 400, 413 values, 413 frames, 422 duplicate keys and numbers
     beyond double range); the trial (422); the queue and the computation (503).
 
-    * 400: the body is not JSON (`Malformed JSON`, pointer of the place where parsing broke), nests too
-      deeply (`JSON nested too deeply`), or the HTTP request itself is not valid HTTP/1.1 (`Bad request`:
-      an unknown method token, a malformed request line or header);
+    * 400: the body is not JSON (`Malformed JSON`, pointer of the place where parsing broke; bytes after a
+      NUL are never ignored), nests more than 32 levels deep (`JSON nested too deeply`), its chunked
+      framing or content encoding is broken, or the HTTP request itself is not valid HTTP/1.1 (`Bad
+      request`: an unknown method token, a malformed request line or header, ambiguous framing);
     * 401: a token is required and missing or wrong (see Authentication);
     * 403: a CORS preflight from an origin that is not allowed;
     * 404: an unknown path (`NotFound`, answered outside the operations);
@@ -127,7 +131,7 @@ info:
       `POST /healthz`, `PUT /model`): `MethodNotAllowed`, with `Allow`;
     * 408: the request body did not arrive within the request time limit, or stalled longer than the read
       timeout; the connection is closed;
-    * 411: a POST with neither `Content-Length` nor `Transfer-Encoding`: refused at once;
+    * 411: a POST, PUT or PATCH with neither `Content-Length` nor `Transfer-Encoding`: refused at once;
     * 413: the body is larger than `--max-body-bytes` (`Payload too large`), holds more JSON values than
       a trial of `--max-frames` frames can (`Too many values`, pointer `""`), or the trial has more frames
       than `--max-frames` (`Too many frames`, pointer `/time`);

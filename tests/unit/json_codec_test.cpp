@@ -222,6 +222,24 @@ TEST(Validator, DeepNestingIs400BeforeAnythingIsBuilt) {
   EXPECT_EQ(rejection(R"({"time": )" + std::string(30, '[') + std::string(30, ']') + "}").status, 422);
 }
 
+TEST(Validator, NulByteIsMalformedNotTheEndOfTheBody) {
+  // nlohmann's lexer stops at a NUL: the garbage after it must not be silently dropped.
+  const std::string body = std::string(R"({"time": [0], "speeds": {}})") + '\0' + "garbage";
+  const Problem p = rejection(body);
+  EXPECT_EQ(p.status, 400);
+  EXPECT_NE(p.detail.find("offset 27"), std::string::npos) << p.detail;
+}
+
+TEST(Validator, DepthLimitHoldsWhenTheBodyAlsoOverflowsANumber) {
+  const std::string body = R"({"time": [1e400], "a": )" + std::string(100000, '[');
+  const Problem p = rejection(body);
+  EXPECT_EQ(p.status, 400);
+  EXPECT_EQ(p.title, "JSON nested too deeply");
+  ASSERT_EQ(p.errors.size(), 1u);
+  EXPECT_LT(p.errors[0].pointer.size(), 200u);  // not a pointer of 100 000 tokens
+  EXPECT_EQ(p.errors[0].pointer.rfind("/a/0/0", 0), 0u) << p.errors[0].pointer;
+}
+
 TEST(Validator, TooManyFramesIs413AtTime) {
   json j;
   j["time"] = std::vector<double>(1001, 0.0);
