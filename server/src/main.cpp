@@ -131,6 +131,10 @@ int main(int argc, char** argv) {
   // the kernel on every request, paying a page fault per 4 KiB written; keep them in the heap instead.
   mallopt(M_MMAP_THRESHOLD, 64 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  // glibc would give the ~130 threads up to 8 arenas per core (16 here), each keeping its own freed
+  // memory: in a 10-minute soak RSS then crept up 8.7 % as requests landed on threads of new arenas.
+  // Two arenas keep it flat (+4 %, docs/performance.md) at ~7 % of peak throughput.
+  mallopt(M_ARENA_MAX, 2);
   ServerConfig cfg;
   const unsigned hw = std::thread::hardware_concurrency();
   cfg.threads = hw > 0 ? hw : 1;
