@@ -133,7 +133,8 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   // glibc would give the ~130 threads up to 8 arenas per core (16 here), each keeping its own freed
   // memory: in a 10-minute soak RSS then crept up 8.7 % as requests landed on threads of new arenas.
-  // Two arenas keep it flat (+4 %, docs/performance.md) at ~7 % of peak throughput.
+  // Two arenas keep it flat (+4.8 % in the soak, most of it in the first minutes; docs/performance.md) at
+  // no measurable cost in throughput (716 req/s in the soak, 702 before).
   mallopt(M_ARENA_MAX, 2);
   ServerConfig cfg;
   const unsigned hw = std::thread::hardware_concurrency();
