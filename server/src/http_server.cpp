@@ -177,10 +177,13 @@ BodyRead readBody(const httplib::Request& req, const httplib::ContentReader& rea
       return false;
     }
     total += n;
-    if (total > limit) {  // a chunked body over the limit: stop reading it (the connection is closed)
-      std::string().swap(r.body);
+    if (total > limit) {
+      // A chunked body over the limit: nothing more is kept, but up to the limit again is read and
+      // discarded, so that a client that is still sending can read the 413; beyond that, reading stops
+      // and the connection is closed.
+      if (!r.too_large) std::string().swap(r.body);
       r.too_large = true;
-      return false;
+      return total <= 2 * limit;
     }
     if (keep) {
       if (chunked && !keep->take(n)) {
