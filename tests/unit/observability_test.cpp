@@ -3,7 +3,6 @@
 
 #include <nlohmann/json.hpp>
 #include <cstring>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -24,12 +23,27 @@ TEST(RequestId, ClientIdsAreKeptOnlyWhenSafe) {
   EXPECT_FALSE(acceptableRequestId("\"quoted\""));
 }
 
+// xxxxxxxx-xxxx-4xxx-Nxxx-xxxxxxxxxxxx, lower-case hex, N one of 8, 9, a, b (RFC 9562 version 4).
+bool isUuid4(const std::string& s) {
+  if (s.size() != 36) return false;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (i == 8 || i == 13 || i == 18 || i == 23) {
+      if (c != '-') return false;
+    } else if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) {
+      return false;
+    }
+  }
+  return s[14] == '4' && std::string_view("89ab").find(s[19]) != std::string_view::npos;
+}
+
 TEST(RequestId, GeneratedIdsAreDistinctUuid4Text) {
-  const std::regex uuid4("^[0-9a-f]{8}-[0-9a-f]{4}-4[0-9a-f]{3}-[89ab][0-9a-f]{3}-[0-9a-f]{12}$");
+  EXPECT_FALSE(isUuid4("5fb360e3-150d-3fb2-b303-b8554c539877"));  // version 3
+  EXPECT_TRUE(isUuid4("5fb360e3-150d-4fb2-b303-b8554c539877"));
   std::set<std::string> seen;
   for (int i = 0; i < 1000; ++i) {
     const std::string id = newRequestId();
-    EXPECT_TRUE(std::regex_match(id, uuid4)) << id;
+    EXPECT_TRUE(isUuid4(id)) << id;
     EXPECT_TRUE(acceptableRequestId(id));
     seen.insert(id);
   }
