@@ -9,7 +9,8 @@ frames=${1:-100000}
 threads=${2:-2}
 port=${LEMMM_BENCH_PORT:-18933}
 tmp=$(mktemp -d)
-trap 'kill $pid 2>/dev/null || true; rm -rf "$tmp"' EXIT
+cleanup='rm -rf "$tmp"'
+trap "$cleanup" EXIT
 /usr/bin/env python3 - "$frames" "$tmp/trial.json" <<'PY'
 import json, sys
 n, out = int(sys.argv[1]), sys.argv[2]
@@ -23,9 +24,8 @@ for k in ("units", "foot_angles"):
 json.dump(body, open(out, "w"), separators=(",", ":"))
 PY
 echo "request: $frames frames, $(stat -c %s "$tmp/trial.json") bytes"
-build/release/server/lemmm-server --port "$port" --threads "$threads" --host 127.0.0.1 2>"$tmp/server.log" &
-pid=$!
-for _ in $(seq 50); do curl -fs "http://127.0.0.1:$port/healthz" >/dev/null && break; sleep 0.1; done
+source bench/lib.sh
+start_server "$port" "$threads" "$tmp/server.log"
 echo "server before: $(grep -E 'VmRSS|VmHWM' /proc/$pid/status | tr -s ' \n' ' ')"
 curl -sS -o "$tmp/out.json" -w "status %{http_code}, %{size_download} bytes in %{time_total} s (first byte after %{time_starttransfer} s)\n" \
   -H 'Content-Type: application/json' --data-binary @"$tmp/trial.json" "http://127.0.0.1:$port/forces"

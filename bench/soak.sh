@@ -10,10 +10,8 @@ conns=${2:-64}
 warm=${3:-60}
 threads=${4:-2}
 port=${LEMMM_BENCH_PORT:-18932}
-build/release/server/lemmm-server --port "$port" --threads "$threads" --host 127.0.0.1 --log-requests off 2>/dev/null &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-for _ in $(seq 50); do curl -fs "http://127.0.0.1:$port/healthz" >/dev/null && break; sleep 0.1; done
+source bench/lib.sh
+start_server "$port" "$threads" /dev/null --log-requests off
 rss() { awk '/VmRSS/ {print $2}' /proc/$pid/status; }
 echo "warm-up: ${warm} s at $conns connections"
 LEMMM_PATH=/forces wrk -t2 -c"$conns" -d"${warm}s" --timeout 10s -s bench/post_trial.lua "http://127.0.0.1:$port" | tail -n 1

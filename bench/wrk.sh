@@ -9,10 +9,8 @@ conns=${2:-64}
 dur=${3:-60s}
 threads=${4:-2}
 port=${LEMMM_BENCH_PORT:-18931}
-build/release/server/lemmm-server --port "$port" --threads "$threads" --host 127.0.0.1 --log-requests off 2>/dev/null &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-for _ in $(seq 50); do curl -fs "http://127.0.0.1:$port/healthz" >/dev/null && break; sleep 0.1; done
+source bench/lib.sh
+start_server "$port" "$threads" /dev/null --log-requests off
 echo "wrk -t2 -c$conns -d$dur --timeout 10s POST $path (bundled 69-frame trial), server --threads $threads"
 out=$(LEMMM_PATH="$path" wrk -t2 -c"$conns" -d"$dur" --timeout 10s --latency -s bench/post_trial.lua "http://127.0.0.1:$port" | tail -n 1)
 echo "$out"

@@ -93,6 +93,16 @@ bool declaresBody(const httplib::Request& req) {
   return !cl.empty() && cl != "0";
 }
 
+// The answer to a method a path does not take: 405 with Allow on a path of the API, 404 elsewhere.
+void refuseMethod(const httplib::Request& req, httplib::Response& res) {
+  if (isComputeRoute(req.path) || isGetRoute(req.path)) {
+    res.set_header("Allow", isComputeRoute(req.path) ? "POST, OPTIONS" : "GET, HEAD, OPTIONS");
+    sendProblem(res, simpleProblem(405, "Method not allowed", req.method + " is not supported on " + req.path));
+  } else {
+    sendProblem(res, simpleProblem(404, "Not found", req.method + " " + req.path + ": no such resource (see GET /openapi.yaml)"));
+  }
+}
+
 // Sends the response already in res.body, then closes the connection: cpp-httplib 0.11 keeps a connection
 // alive whatever the handler says, and closes it only when a content provider fails. Used when the
 // request's body was not (completely) read, so that its remaining bytes can never be taken for a request.
@@ -315,11 +325,10 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
       if (isComputeRoute(req.path))
         return refuseFraming(415, "Unsupported media type",
                              "multipart bodies are not accepted: send the trial as Content-Type: application/json");
-      if (isGetRoute(req.path)) {
-        res.set_header("Allow", "GET, HEAD, OPTIONS");
-        return refuseFraming(405, "Method not allowed", req.method + " is not supported on " + req.path);
-      }
-      return refuseFraming(404, "Not found", req.method + " " + req.path + ": no such resource (see GET /openapi.yaml)");
+      tl.close = true;
+      refuseMethod(req, res);
+      finish(res);
+      return httplib::Server::HandlerResponse::Handled;
     }
     // A request with a body must say how it ends: without Content-Length or Transfer-Encoding cpp-httplib
     // would wait for the read timeout. (Chunked bodies are read by the handlers below, which apply the
@@ -334,12 +343,7 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
     if (req.method != "GET" && req.method != "HEAD" && req.method != "POST" && req.method != "PUT" &&
         req.method != "PATCH" && req.method != "DELETE" && req.method != "OPTIONS") {
       if (declaresBody(req)) tl.close = true;
-      if (isComputeRoute(req.path) || isGetRoute(req.path)) {
-        res.set_header("Allow", isComputeRoute(req.path) ? "POST, OPTIONS" : "GET, HEAD, OPTIONS");
-        sendProblem(res, simpleProblem(405, "Method not allowed", req.method + " is not supported on " + req.path));
-      } else {
-        sendProblem(res, simpleProblem(404, "Not found", req.method + " " + req.path + ": no such resource (see GET /openapi.yaml)"));
-      }
+      refuseMethod(req, res);
       finish(res);
       return httplib::Server::HandlerResponse::Handled;
     }
@@ -473,12 +477,7 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
   const auto drainAndRefuse = [&](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader) {
     const BodyRead b = readBody(req, reader, cfg.max_body_bytes, tl.start + requestTimeout, nullptr);
     tl.close = !b.complete || b.too_large;
-    if (isComputeRoute(req.path) || isGetRoute(req.path)) {
-      res.set_header("Allow", isComputeRoute(req.path) ? "POST, OPTIONS" : "GET, HEAD, OPTIONS");
-      sendProblem(res, simpleProblem(405, "Method not allowed", req.method + " is not supported on " + req.path));
-    } else {
-      sendProblem(res, simpleProblem(404, "Not found", req.method + " " + req.path + ": no such resource (see GET /openapi.yaml)"));
-    }
+    refuseMethod(req, res);
     finish(res);
   };
   svr.Post(R"(.*)", drainAndRefuse);

@@ -25,8 +25,7 @@ const value = (v) => (typeof v === 'function' ? v() : v);
 const statusText = (s) => (Array.isArray(s) ? s.join(' or ') : String(s));
 
 async function send(c) {
-  const lenientHeaders = c.noRequestId ? ['X-Request-Id'] : [];
-  const opts = { lenientHeaders, waitClose: c.expect.closes ? 3000 : 0, check: false };
+  const opts = { waitClose: c.expect.closes ? 3000 : 0, check: false };
   if (c.raw !== undefined) return api.raw(c.method, c.path, value(c.raw), opts);
   const headers = { ...(c.headers ?? {}) };
   const body = value(c.body);
@@ -55,7 +54,7 @@ describe(`the adversarial corpus (${CORPUS.length} requests)`, () => {
   const answers = new Map();
   for (const c of CORPUS) {
     const title = `${c.method || '(none)'} ${c.path.slice(0, 40)}${c.path.length > 40 ? '...' : ''}: ${c.name} → ${statusText(c.expect.status)}${c.expect.title ? ` ${c.expect.title}` : ''}`;
-    test(title, c.todo ? { todo: c.todo } : {}, async () => {
+    test(title, async () => {
       const res = await send(c);
       answers.set(c, res);
       assert.deepEqual(res.problems, [], `the answer (${res.status}) breaks the contract: ${res.text.slice(0, 200)}`);
@@ -76,20 +75,13 @@ describe(`the adversarial corpus (${CORPUS.length} requests)`, () => {
       assert.equal(health.status, 200);
       assert.equal(health.body.status, 'ok');
     });
-    if (c.noRequestId) {
-      test(`${c.name}: the answer carries X-Request-Id`, { todo: `server bug: ${c.noRequestId}` }, () => {
-        const res = answers.get(c);
-        assert.ok(res, 'the case itself did not get an answer');
-        assert.match(res.headers.get('x-request-id') ?? '', /^[A-Za-z0-9._:-]{1,128}$/);
-      });
-    }
   }
 
-  test('the server answered 5xx only where the corpus knows of a bug, and is healthy', async () => {
+  test('the server answered no 5xx during the corpus, and is healthy', async () => {
     const fivexx = [...answers].filter(([, res]) => res.status >= 500);
-    for (const [c, res] of fivexx) assert.ok(c.todo, `${c.name}: answered ${res.status} (${res.text.slice(0, 200)})`);
+    assert.deepEqual(fivexx.map(([c, res]) => `${c.name}: ${res.status}`), []);
     // Nothing else (no /healthz between the cases, no request the corpus did not see) was a 5xx.
-    assert.equal(await serverErrors() - errorsBefore, fivexx.length, 'lemmm_http_requests_total counted other 5xx answers during the corpus');
+    assert.equal(await serverErrors() - errorsBefore, 0, 'lemmm_http_requests_total counted 5xx answers during the corpus');
     const health = await api.get('/healthz');
     assert.equal(health.status, 200);
   });

@@ -11,8 +11,6 @@
 //   expect:  status (a number, or a list of acceptable ones), title (a substring of the problem's title),
 //            pointers (the exact list of errors[].pointer), pointer (one of them), allow (the Allow
 //            header), closes (the server closes the connection after the answer), withinMs.
-//   todo:    a known deviation from the contract (the server's actual answer is described): the case
-//            runs and reports, without failing the suite, until the server is fixed.
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';

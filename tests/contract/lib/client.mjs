@@ -11,7 +11,7 @@ export class ContractError extends assert.AssertionError {}
 
 // opts.check false: the problems are returned in res.problems instead of thrown.
 function conform(method, path, res, opts = {}) {
-  const { problems, body } = checkResponse(method, path, res, opts);
+  const { problems, body } = checkResponse(method, path, res);
   if (opts.check === false) res.problems = problems;
   else if (problems.length) {
     throw new ContractError({
@@ -87,7 +87,7 @@ export function makeClient(baseUrl, defaults = {}) {
   /**
    * @param {string} method
    * @param {string} path
-   * @param {{json?: unknown, body?: string|Uint8Array, contentType?: string|null, headers?: Record<string,string>, lenientHeaders?: string[]}} [opts]
+   * @param {{json?: unknown, body?: string|Uint8Array, contentType?: string|null, headers?: Record<string,string>}} [opts]
    *   json: serialised with Content-Type application/json (unless contentType says otherwise);
    *   body: sent as is (a string gets Content-Type application/json unless contentType is given;
    *   contentType null sends no Content-Type at all).

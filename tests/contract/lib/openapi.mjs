@@ -155,10 +155,9 @@ export function allowedResponses(method, urlPath) {
 
 /**
  * Checks one exchange against the contract; returns a list of problems (empty when it conforms) and the
- * parsed body. `res` = {status, contentType, text, headers (Headers)}. `lenientHeaders`: names of required
- * headers whose absence is not reported (for known server bugs that a test reports separately).
+ * parsed body. `res` = {status, contentType, text, headers (Headers)}.
  */
-export function checkResponse(method, urlPath, res, { lenientHeaders = [] } = {}) {
+export function checkResponse(method, urlPath, res) {
   const problems = [];
   const { where, responses } = allowedResponses(method, urlPath);
   const code = String(res.status);
@@ -168,13 +167,12 @@ export function checkResponse(method, urlPath, res, { lenientHeaders = [] } = {}
     problems.push(`${where}: status ${code} is not documented (documented: ${Object.keys(responses).join(', ')})`);
     return { problems, body: undefined };
   }
-  const lenient = lenientHeaders.map((h) => h.toLowerCase());
   // Documented headers: the required ones must be there, and every one present must match its schema.
   for (const [name, h0] of Object.entries(response.headers ?? {})) {
     const h = deref(h0);
     const value = res.headers?.get(name);
     if (value === null || value === undefined) {
-      if (h.required && !lenient.includes(name.toLowerCase())) problems.push(`${where} ${code}: header ${name} is required`);
+      if (h.required) problems.push(`${where} ${code}: header ${name} is required`);
       continue;
     }
     if (h.schema) {
