@@ -7,8 +7,6 @@ target_include_directories(lemmm_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/support
 add_executable(lemmm_bench_formats bench_formats.cpp)
 target_link_libraries(lemmm_bench_formats PRIVATE lemmm_formats benchmark::benchmark lemmm_warnings)
 # lemmm_service without HTTP: a compute request of one leg, two legs, a cached and a new subject.
-if(LEMMM_BUILD_SERVER)
-  add_executable(lemmm_bench_service bench_service.cpp)
-  target_link_libraries(lemmm_bench_service PRIVATE lemmm_service benchmark::benchmark nlohmann_json::nlohmann_json lemmm_warnings)
-  target_compile_definitions(lemmm_bench_service PRIVATE LEMMM_DATA_DIR="${LEMMM_DATA_DIR}" LEMMM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-endif()
+add_executable(lemmm_bench_service bench_service.cpp)
+target_link_libraries(lemmm_bench_service PRIVATE lemmm_service benchmark::benchmark nlohmann_json::nlohmann_json lemmm_warnings)
+target_compile_definitions(lemmm_bench_service PRIVATE LEMMM_DATA_DIR="${LEMMM_DATA_DIR}" LEMMM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

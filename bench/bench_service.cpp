@@ -16,12 +16,12 @@
 #include <string>
 
 #include "lemmm/model_io.hpp"
-#include "model_cache.hpp"
-#include "request_decoder.hpp"
-#include "response_writer.hpp"
-#include "service.hpp"
+#include "lemmm/service/model_cache.hpp"
+#include "lemmm/service/request_decoder.hpp"
+#include "lemmm/service/response_writer.hpp"
+#include "lemmm/service/engine.hpp"
 
-namespace lemmm::server {
+namespace lemmm::service {
 namespace {
 
 std::string readText(const std::string& path) {
@@ -59,8 +59,6 @@ struct Bodies {
 
 struct Fixture {
   std::shared_ptr<const Model> model = loadModel(defaultModelPath());
-  WorkerPool pool{2, 64};
-  Service service{*model, pool};
   Bodies bodies;
 };
 
@@ -69,22 +67,21 @@ Fixture& fixture() {
   return f;
 }
 
-// One request through decode, resolve, compute and encode; returns the response's size.
-std::size_t serve(Fixture& f, ModelCache& cache, const std::string& body) {
-  Request r = decodeRequest(*f.model, Endpoint::Forces, body);
-  cache.resolve(r);
-  const ComputeResult c = f.service.compute(*f.model, r);
-  return encodeResponse(*f.model, r, c).size();
+// One request through decode, then the Engine (resolve, compute, write); returns the response's size.
+std::size_t serve(const Model& model, Engine& engine, const std::string& body) {
+  const Computed c = engine.compute(decodeRequest(model, Endpoint::Forces, body), {});
+  return engine.document(c).size();
 }
 
 void run(benchmark::State& state, const std::string& body, std::size_t cache_capacity = 32, const std::string* other = nullptr) {
   Fixture& f = fixture();
-  ModelCache cache(*f.model, cache_capacity);
-  (void)serve(f, cache, body);  // the first request builds a subject's model (and warms everything)
+  Engine engine(*f.model, {}, {.threads = 2, .queue_capacity = 64, .ipopt_lane = false, .model_cache_capacity = cache_capacity});
+  const auto serve = [&](const std::string& b) { return service::serve(*f.model, engine, b); };
+  (void)serve(body);  // the first request builds a subject's model (and warms everything)
   std::size_t bytes = 0;
   bool flip = false;
   for (auto _ : state) {
-    bytes = serve(f, cache, other && (flip = !flip) ? *other : body);
+    bytes = serve(other && (flip = !flip) ? *other : body);
     benchmark::DoNotOptimize(bytes);
   }
   state.counters["response_bytes"] = static_cast<double>(bytes);
@@ -100,6 +97,6 @@ BENCHMARK(BM_CachedSubject)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTim
 BENCHMARK(BM_NewSubject)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
 
 }  // namespace
-}  // namespace lemmm::server
+}  // namespace lemmm::service
 
 BENCHMARK_MAIN();

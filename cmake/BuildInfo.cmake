@@ -1,7 +1,7 @@
 # The server's provenance, from one place: the version is project(lemmm VERSION ...) of the top-level
 # CMakeLists.txt, the API version is LEMMM_API_VERSION below (the /v1/ of the paths), and the git commit is
 # `git rev-parse HEAD` at configure time, or LEMMM_GIT_COMMIT when given (the Dockerfile's build has no
-# .git and passes its REVISION build argument). Only server/src/build_info.cpp includes the generated
+# .git and passes its REVISION build argument). Only service/src/provenance.cpp includes the generated
 # header, so a new commit recompiles one file.
 set(LEMMM_API_VERSION 1)
 set(LEMMM_GIT_COMMIT "" CACHE STRING "git commit compiled into lemmm-server (empty: git rev-parse HEAD at configure time)")
@@ -45,4 +45,4 @@ if(NOT _lemmm_commit MATCHES "^[0-9a-zA-Z._+-]*$")
 endif()
 set(LEMMM_BUILD_COMMIT "${_lemmm_commit}")
 message(STATUS "lemmm ${PROJECT_VERSION}, API v${LEMMM_API_VERSION}, commit ${LEMMM_BUILD_COMMIT}")
-configure_file(${CMAKE_SOURCE_DIR}/server/src/build_config.hpp.in ${CMAKE_BINARY_DIR}/generated/lemmm_build_config.hpp @ONLY)
+configure_file(${CMAKE_SOURCE_DIR}/service/src/build_config.hpp.in ${CMAKE_BINARY_DIR}/generated/lemmm_build_config.hpp @ONLY)

@@ -1,4 +1,5 @@
 set(LEMMM_CORE_SOURCES
+  src/errors.cpp
   src/spline.cpp
   src/model.cpp
   src/model_io.cpp

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "request_decoder.hpp"
-#include "response_writer.hpp"
+#include "lemmm/service/request_decoder.hpp"
+#include "lemmm/service/response_writer.hpp"
 
 namespace {
 using lemmm::fuzz::check;

@@ -7,8 +7,8 @@
 #include <string_view>
 
 #include "fuzz_support.hpp"
-#include "request_decoder.hpp"
-#include "response_writer.hpp"
+#include "lemmm/service/request_decoder.hpp"
+#include "lemmm/service/response_writer.hpp"
 
 namespace {
 using lemmm::fuzz::check;

@@ -1,11 +1,3 @@
-# lemmm_service: everything of the server but the HTTP layer (unit-testable without sockets).
-add_library(lemmm_service
-  src/api.cpp src/problems.cpp src/routes.cpp
-  src/json_writer.cpp src/json_document.cpp src/request_decoder.cpp src/request_options.cpp src/request_multipart.cpp src/trial_checks.cpp src/subject.cpp src/model_cache.cpp src/warnings.cpp src/response_writer.cpp src/response_format.cpp
-  src/service.cpp src/worker_pool.cpp src/metrics.cpp src/request_log.cpp src/provenance.cpp src/cpu_quota.cpp src/server_flags.cpp)
-target_include_directories(lemmm_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(lemmm_service PUBLIC lemmm_core lemmm_formats Threads::Threads PRIVATE lemmm_warnings nlohmann_json::nlohmann_json PkgConfig::TINYXML2 PkgConfig::LIBCRYPTO)
-
 set(OPENAPI_SRC ${CMAKE_SOURCE_DIR}/api/openapi.yaml)
 set(OPENAPI_CPP ${CMAKE_CURRENT_BINARY_DIR}/openapi_embedded.cpp)
 add_custom_command(OUTPUT ${OPENAPI_CPP}
@@ -13,8 +5,13 @@ add_custom_command(OUTPUT ${OPENAPI_CPP}
   DEPENDS ${OPENAPI_SRC} ${CMAKE_SOURCE_DIR}/cmake/EmbedFile.cmake
   COMMENT "Embedding api/openapi.yaml")
 
-# lemmm_http: the HTTP layer, the only code that includes cpp-httplib (http_context.hpp maps it).
-add_library(lemmm_http src/http_server.cpp src/http_prerouting.cpp src/http_routes.cpp src/http_common.cpp src/http_linger.cpp)
+# lemmm_http: the server, HTTP only, over the service's Engine: the http_*.cpp files (the only code that
+# includes cpp-httplib, behind http_context.hpp), the route table, content negotiation, metrics, the request
+# log, the flags and the CPU quota.
+add_library(lemmm_http
+  src/http_server.cpp src/http_prerouting.cpp src/http_routes.cpp src/http_common.cpp src/http_linger.cpp
+  src/routes.cpp src/negotiate.cpp src/metrics.cpp src/request_log.cpp src/server_flags.cpp src/cpu_quota.cpp)
+target_include_directories(lemmm_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(lemmm_http PUBLIC lemmm_service PkgConfig::HTTPLIB PRIVATE lemmm_warnings)
 
 # The clinic web app (issue 14): every file of the committed bundle web/dist (built by `npm run build` in

@@ -6,13 +6,11 @@
 #include <cstdio>
 #include <thread>
 
+#include "lemmm/service/engine.hpp"
+#include "lemmm/service/warnings.hpp"
 #include "messages.hpp"
-#include "model_cache.hpp"
 #include "outputs.hpp"
 #include "progress.hpp"
-#include "service.hpp"
-#include "warnings.hpp"
-#include "worker_pool.hpp"
 
 namespace lemmm::cli {
 namespace {
@@ -24,11 +22,8 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 // What every runner shares.
 struct Batch {
   const CliConfig& config;
-  const Model& model;
-  const server::Provenance& provenance;
   const TrialOptions& options;
-  server::Service& service;
-  server::ModelCache& models;
+  service::Engine& engine;
   Progress& progress;
 };
 
@@ -36,8 +31,8 @@ void printAll(Progress& progress, const std::vector<std::string>& lines) {
   for (const std::string& l : lines) progress.print(l);
 }
 
-// Decodes, computes and writes one trial, as http_routes.cpp's serveCompute does: decode, the subject's
-// models, the outputs of the format, Service::compute, then the writer.
+// Decodes, computes and writes one trial, as the server does: decode, then the Engine computes (the
+// subject's models, the outputs of the format) and writes.
 TrialOutcome runTrial(Batch& b, const TrialSource& t, std::size_t index) {
   const Clock::time_point start = Clock::now();
   TrialOutcome o;
@@ -46,24 +41,24 @@ TrialOutcome runTrial(Batch& b, const TrialSource& t, std::size_t index) {
   counters.running.store(true, std::memory_order_relaxed);
   try {
     if (!t.problem.empty()) throw std::runtime_error(t.problem);
-    server::Request req = b.options.decode(b.model, b.config.endpoint, t);
-    b.models.resolve(req);
+    service::Request req = b.options.decode(b.engine.model(), b.config.endpoint, t);
     chooseOutputs(b.config, req);
     counters.total.store(req.trial().time_s.size() * req.sides.size(), std::memory_order_relaxed);
-    const server::ComputeResult res = b.service.compute(b.model, req, Clock::time_point::max(), &counters.done);
+    const service::Computed computed = b.engine.compute(std::move(req), documentChoice(b.config), Clock::time_point::max(), &counters.done);
+    const service::ComputeResult& res = computed.result;
     o.frames = res.frames;
-    for (const server::SideResult& side : res.sides) o.legs += (o.legs.empty() ? "" : "+") + std::string(sideKey(side.side));
-    if (req.endpoint == server::Endpoint::Forces) {
+    for (const service::SideResult& side : res.sides) o.legs += (o.legs.empty() ? "" : "+") + std::string(sideKey(side.side));
+    if (computed.request.endpoint == service::Endpoint::Forces) {
       std::size_t n = 0;
-      for (const server::SideResult& side : res.sides)
+      for (const service::SideResult& side : res.sides)
         n += static_cast<std::size_t>(std::count_if(side.summary.begin(), side.summary.end(),
-                                                    [](const server::FrameSummary& s) { return s.status == FrameStatus::Infeasible; }));
+                                                    [](const service::FrameSummary& s) { return s.status == FrameStatus::Infeasible; }));
       o.infeasible = n;
     }
-    if (!b.config.quiet) printAll(b.progress, warningLines(server::collectWarnings(b.model, req, res), t.name));
-    writeOutput(b.config, b.model, b.provenance, req, res, t.name);
+    if (!b.config.quiet) printAll(b.progress, warningLines(service::collectWarnings(b.engine.model(), computed.request, res), t.name));
+    writeOutput(b.config, b.engine, computed, t.name);
     o.ok = true;
-  } catch (const server::RequestError& e) {
+  } catch (const service::RequestError& e) {
     printAll(b.progress, problemLines(e.problem(), t));
   } catch (const std::exception& e) {
     b.progress.print(t.name + ": error: " + e.what());
@@ -75,18 +70,17 @@ TrialOutcome runTrial(Batch& b, const TrialSource& t, std::size_t index) {
 
 }  // namespace
 
-int runBatch(const CliConfig& c, const Model& model, const server::Provenance& provenance, std::shared_ptr<const EmgTiming> emg, const TrialOptions& options,
+int runBatch(const CliConfig& c, const service::LoadedModel& model, std::shared_ptr<const EmgTiming> emg, const TrialOptions& options,
              const std::vector<TrialSource>& trials) {
   const Clock::time_point start = Clock::now();
   const std::size_t jobs = std::min(c.jobs, trials.size());
-  // Each trial takes up to 4 x threads chunks of the queue at once (Service::compute): room for every job.
-  server::WorkerPool pool(c.threads, std::max<std::size_t>(4096, jobs * c.threads * 4));
-  server::Service service(model, pool, std::move(emg));
-  server::ModelCache models(model);
+  // Each trial takes up to kChunksPerWorker x threads chunks of the queue at once: room for every job.
+  const service::EngineConfig config{c.threads, std::max<std::size_t>(4096, jobs * c.threads * service::kChunksPerWorker)};
+  service::Engine engine(*model.model, model.provenance, config, std::move(emg));
   std::vector<TrialOutcome> outcomes(trials.size());
   {
     Progress progress(trials.size(), Progress::styleFor(c.quiet));
-    Batch batch{c, model, provenance, options, service, models, progress};
+    Batch batch{c, options, engine, progress};
     std::atomic<std::size_t> next{0};
     const auto runner = [&] {
       for (std::size_t i; (i = next.fetch_add(1)) < trials.size();) outcomes[i] = runTrial(batch, trials[i], i);

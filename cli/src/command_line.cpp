@@ -9,12 +9,12 @@
 
 #include "lemmm/emg_timing.hpp"
 #include "lemmm/model_io.hpp"
-#include "provenance.hpp"
+#include "lemmm/service/provenance.hpp"
 
 namespace lemmm::cli {
 namespace {
 
-using server::Endpoint;
+using service::Endpoint;
 using Kind = OptionSetting::Kind;
 
 // ---- values ----------------------------------------------------------------------------------------------
@@ -218,15 +218,12 @@ void chooseTable(CliConfig& c, const std::string& quantity, const std::string& c
                        " applies to --format csv and sto only");
     return;
   }
+  const service::ParameterNames flagNames{[](std::string_view p) { return "--" + std::string(p); },
+                                         [](std::string_view p) { return "--" + std::string(p); }};
   try {
-    c.table = *server::negotiate(c.endpoint, "", c.format == OutputFormat::Csv ? "csv" : "sto", quantity, coordinate, component).table;
-  } catch (const server::RequestError& e) {
-    // The server's message names the query parameter ("query parameter quantity: ..."): name the flag.
-    std::string m = e.problem().errors.empty() ? e.problem().detail : e.problem().errors.front().message;
-    if (m.rfind("query parameter ", 0) == 0) m = "--" + m.substr(16);
-    for (const char* p : {"coordinate", "component"})
-      if (const std::size_t at = m.find("?" + std::string(p) + "="); at != std::string::npos) m.replace(at, std::strlen(p) + 2, "--" + std::string(p));
-    throw UsageError(m);
+    c.table = service::parseTableChoice(c.endpoint, {quantity, coordinate, component}, flagNames);
+  } catch (const service::RequestError& e) {
+    throw UsageError(e.problem().errors.empty() ? e.problem().detail : e.problem().errors.front().message);
   }
 }
 
@@ -351,6 +348,6 @@ std::string helpText() {
 }
 
 // The same build facts as lemmm-server --version (server/src/provenance.cpp).
-std::string versionText() { return server::versionText("lemmm") + "\n"; }
+std::string versionText() { return service::versionText("lemmm") + "\n"; }
 
 }  // namespace lemmm::cli

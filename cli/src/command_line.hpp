@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "api.hpp"
-#include "response_format.hpp"
+#include "lemmm/service/api.hpp"
+#include "lemmm/service/tables.hpp"
 
 namespace lemmm::cli {
 
@@ -35,7 +35,7 @@ struct OptionSetting {
 };
 
 struct CliConfig {
-  server::Endpoint endpoint = server::Endpoint::Forces;
+  service::Endpoint endpoint = service::Endpoint::Forces;
   // One trial named by its files ...
   std::string kinematics, kinetics, trial_json, thesis_input;
   // ... or a batch: files, folders and glob patterns.
@@ -44,7 +44,7 @@ struct CliConfig {
   std::string subject;       // an OpenSim ScaleSet file, a JSON subject file, or inline JSON ({...})
   std::vector<OptionSetting> settings;  // in command-line order; a later one wins
   OutputFormat format = OutputFormat::Json;
-  server::TableChoice table;  // csv and sto: the quantity (and its coordinate or component)
+  service::TableChoice table;  // csv and sto: the quantity (and its coordinate or component)
   std::string out_dir;        // empty: stdout (one trial only)
   std::size_t jobs = 1;       // trials at once
   std::size_t threads = 1;    // worker threads shared by every trial (default: hardware threads)

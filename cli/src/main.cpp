@@ -1,5 +1,5 @@
 // lemmm: the batch command line (docs/cli.md). The same decoding, computing and writing as lemmm-server
-// (library lemmm_service), for one trial or a folder of them.
+// (the service's Engine), for one trial or a folder of them.
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -30,24 +30,21 @@ int main(int argc, char** argv) {
     if (parsed.action == Parsed::Action::Version) return std::fputs(versionText().c_str(), stdout) < 0 ? 1 : 0;
     const CliConfig& c = parsed.config;
     const std::vector<TrialSource> trials = findTrials(c);
-    std::shared_ptr<const lemmm::Model> model;
+    lemmm::service::LoadedModel model;
     std::shared_ptr<const lemmm::EmgTiming> emg;
-    lemmm::server::Provenance provenance;
     try {
       // The model file is read once: parsed and hashed for the outputs' meta, as the server does.
-      const std::string text = lemmm::readDataFile(c.model_path, "model");
-      model = lemmm::parseModel(text, c.model_path);
-      provenance = {model->name, lemmm::server::sha256Hex(text)};
+      model = lemmm::service::loadModelFile(c.model_path);
       if (!c.emg_timing_path.empty()) emg = lemmm::loadEmgTiming(c.emg_timing_path);
     } catch (const lemmm::ModelError& e) {
-      const std::string what = model ? "EMG timing " + c.emg_timing_path : "model " + c.model_path;
-      if ((model ? c.emg_given : c.model_given)) return usageError("cannot load the " + what + ": " + e.what());
+      const std::string what = model.model ? "EMG timing " + c.emg_timing_path : "model " + c.model_path;
+      if ((model.model ? c.emg_given : c.model_given)) return usageError("cannot load the " + what + ": " + e.what());
       std::fprintf(stderr, "lemmm: cannot load the bundled %s: %s\n", what.c_str(), e.what());
       return 1;
     }
-    const TrialOptions options(c);
-    options.check(*model, c.endpoint);
-    return runBatch(c, *model, provenance, std::move(emg), options, trials);
+    TrialOptions options(c);
+    options.prepare(c.endpoint);
+    return runBatch(c, model, std::move(emg), options, trials);
   } catch (const UsageError& e) {
     return usageError(e.what());
   } catch (const std::exception& e) {

@@ -16,7 +16,7 @@ std::string seconds(double s) {
 }
 
 // The file a problem item is about: its part's file, or the file its pointer reaches into.
-std::string fileOf(const server::ProblemItem& item, const TrialSource& t) {
+std::string fileOf(const service::ProblemItem& item, const TrialSource& t) {
   std::string part = item.part;
   if (part.empty() && item.pointer.size() > 1) part = item.pointer.substr(1, item.pointer.find('/', 1) - 1);
   if (part == "kinematics" && !t.kinematics.empty()) return t.kinematics;
@@ -30,10 +30,10 @@ std::string fileOf(const server::ProblemItem& item, const TrialSource& t) {
 
 }  // namespace
 
-std::vector<std::string> problemLines(const server::Problem& problem, const TrialSource& t) {
+std::vector<std::string> problemLines(const service::Problem& problem, const TrialSource& t) {
   std::vector<std::string> lines;
   const std::string head = t.name + ": error: ";
-  for (const server::ProblemItem& item : problem.errors) {
+  for (const service::ProblemItem& item : problem.errors) {
     if (!item.part.empty()) {
       std::string where = "part " + item.part;
       if (item.line) where += ", line " + std::to_string(item.line);
@@ -47,9 +47,9 @@ std::vector<std::string> problemLines(const server::Problem& problem, const Tria
   return lines;
 }
 
-std::vector<std::string> warningLines(const std::vector<server::Warning>& warnings, const std::string& trial) {
+std::vector<std::string> warningLines(const std::vector<service::Warning>& warnings, const std::string& trial) {
   std::vector<std::string> lines;
-  for (const server::Warning& w : warnings) {
+  for (const service::Warning& w : warnings) {
     std::string line = trial + ": warning: " + w.code + ": " + w.message;
     std::vector<std::string> about;
     if (!w.muscle.empty()) about.push_back("muscle " + w.muscle);

@@ -5,19 +5,19 @@
 #include <string>
 #include <vector>
 
-#include "problems.hpp"
+#include "lemmm/service/problems.hpp"
 #include "trial_sources.hpp"
-#include "warnings.hpp"
+#include "lemmm/service/warnings.hpp"
 
 namespace lemmm::cli {
 
 // One line per problem item: "<trial>: error: <file>: <message> (part <part>, pointer <pointer>)" for a
 // problem in a file (the message begins with its line and column, as the server's does), or
 // "<trial>: error: <file>: <pointer>: <message>" for a JSON trial's or the options' problem.
-std::vector<std::string> problemLines(const server::Problem& problem, const TrialSource& trial);
+std::vector<std::string> problemLines(const service::Problem& problem, const TrialSource& trial);
 
 // One line per warning: "<trial>: warning: <code>: <message> (muscle <id>, side <s>, frames 3, 4, ...)".
-std::vector<std::string> warningLines(const std::vector<server::Warning>& warnings, const std::string& trial);
+std::vector<std::string> warningLines(const std::vector<service::Warning>& warnings, const std::string& trial);
 
 struct TrialOutcome {
   std::string name;

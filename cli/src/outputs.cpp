@@ -3,27 +3,21 @@
 #include <cstdio>
 
 #include "file_output.hpp"
-#include "response_format.hpp"
-#include "response_writer.hpp"
+#include "lemmm/service/response_writer.hpp"
 #include "thesis_files.hpp"
 
 namespace lemmm::cli {
-namespace {
-
-server::ResponseFormat tableFormat(OutputFormat f) {
-  return f == OutputFormat::Csv ? server::ResponseFormat::Csv : server::ResponseFormat::Storage;
+service::DocumentChoice documentChoice(const CliConfig& c) {
+  switch (c.format) {
+    case OutputFormat::Csv: return {service::ResponseFormat::Csv, c.table};
+    case OutputFormat::Storage: return {service::ResponseFormat::Storage, c.table};
+    case OutputFormat::Json:
+    case OutputFormat::Thesis: break;
+  }
+  return {};
 }
 
-// The JSON response or the table, in pieces, to `sink`.
-void writeDocument(const CliConfig& c, const Model& model, const server::Provenance& provenance, const server::Request& req,
-                   const server::ComputeResult& res, const server::ResponseSink& sink) {
-  if (c.format == OutputFormat::Json) server::writeResponse(model, req, res, sink, &provenance);
-  else sink(server::encodeTable(model, req, res, tableFormat(c.format), c.table, &provenance));
-}
-
-}  // namespace
-
-void chooseOutputs(const CliConfig& c, server::Request& req) {
+void chooseOutputs(const CliConfig& c, service::Request& req) {
   if (c.format == OutputFormat::Csv || c.format == OutputFormat::Storage) req.outputs = {c.table.quantity};
   else if (c.format == OutputFormat::Thesis) req.outputs = thesisQuantities(req.endpoint);
 }
@@ -36,15 +30,15 @@ std::filesystem::path outputPath(const CliConfig& c, const std::string& name) {
     case OutputFormat::Csv:
     case OutputFormat::Storage: break;
   }
-  std::string file = name + "_" + std::string(server::quantityName(c.table.quantity));
-  if (c.table.quantity == server::Quantity::MomentArms) file += "_" + std::string(kCoordIds[static_cast<std::size_t>(c.table.component)]);
-  if (c.table.quantity == server::Quantity::MomentVectors) file += "_" + std::string(kMomentComponents[static_cast<std::size_t>(c.table.component)].key);
+  std::string file = name + "_" + std::string(service::quantityName(c.table.quantity));
+  if (c.table.quantity == service::Quantity::MomentArms) file += "_" + std::string(kCoordIds[static_cast<std::size_t>(c.table.component)]);
+  if (c.table.quantity == service::Quantity::MomentVectors) file += "_" + std::string(kMomentComponents[static_cast<std::size_t>(c.table.component)].key);
   return dir / (file + (c.format == OutputFormat::Csv ? ".csv" : ".sto"));
 }
 
-void writeOutput(const CliConfig& c, const Model& model, const server::Provenance& provenance, const server::Request& req, const server::ComputeResult& res, const std::string& name) {
+void writeOutput(const CliConfig& c, const service::Engine& engine, const service::Computed& computed, const std::string& name) {
   if (c.out_dir.empty()) {
-    writeDocument(c, model, provenance, req, res, [](std::string_view piece) {
+    engine.write(computed, [](std::string_view piece) {
       writeStdout(piece);
       return true;
     });
@@ -53,11 +47,11 @@ void writeOutput(const CliConfig& c, const Model& model, const server::Provenanc
   }
   std::filesystem::create_directories(c.out_dir);
   const std::filesystem::path path = outputPath(c, name);
-  if (c.format == OutputFormat::Thesis) return writeThesisFiles(model, req, res, path);
+  if (c.format == OutputFormat::Thesis) return writeThesisFiles(engine.model(), computed.request, computed.result, path);
   OutputFile out(path);
   try {
-    writeDocument(c, model, provenance, req, res, [&out](std::string_view piece) { return out.write(piece); });
-  } catch (const server::ResponseAborted&) {
+    engine.write(computed, [&out](std::string_view piece) { return out.write(piece); });
+  } catch (const service::ResponseAborted&) {
     // the file refused a piece: commit() says why
   }
   out.commit();

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lemmm/formats/thesis.hpp"
-#include "request_decoder.hpp"
+#include "lemmm/service/request_decoder.hpp"
 
 namespace lemmm::cli {
 namespace {
@@ -109,14 +109,10 @@ TrialOptions::TrialOptions(const CliConfig& c) : options_file_(c.options_file) {
     origins_.emplace_back(s.pointer, s.origin);
   }
   if (!c.settings.empty()) options_ = overlay.dump();
-  const json parsed = options_.empty() ? json() : json::parse(options_, nullptr, false);
-  if (parsed.is_object() && parsed.contains("events") && parsed["events"].is_object())
-    for (const auto& [key, value] : parsed["events"].items())
-      suffixed_events_ = suffixed_events_ || splitSideSuffix(key).side.has_value();
 }
 
-std::vector<server::RequestPart> TrialOptions::extraParts() const {
-  std::vector<server::RequestPart> parts;
+std::vector<service::RequestPart> TrialOptions::extraParts() const {
+  std::vector<service::RequestPart> parts;
   if (!options_.empty()) parts.push_back({"options", options_file_.empty() ? "flags" : fileName(options_file_), options_});
   if (!subject_.empty()) parts.push_back({"subject", subject_origin_, subject_});
   return parts;
@@ -131,28 +127,13 @@ std::string TrialOptions::originOf(const std::string& pointer) const {
   return options_file_.empty() ? "options" : "--options " + options_file_;
 }
 
-void TrialOptions::check(const Model& model, server::Endpoint endpoint) const {
+void TrialOptions::prepare(service::Endpoint endpoint) {
   if (options_.empty() && subject_.empty()) return;
-  // Two frames of zeros of every torque coordinate: a valid trial, so every problem is the options'.
-  std::string names, moments, zeros;
-  for (Side side : kSides) {
-    if (!suffixed_events_ && side == Side::Left) break;
-    for (int c = 0; c < kNumTorqueCoords; ++c) {
-      const std::string name = std::string(kCoordIds[static_cast<std::size_t>(c)]) + (suffixed_events_ ? std::string(sideSuffix(side)) : "");
-      names += "\t" + name;
-      moments += "\t" + name + "_moment";
-      zeros += "\t0";
-    }
-  }
-  std::vector<server::RequestPart> parts = {
-      {"kinematics", "check", "check\nendheader\ntime" + names + "\n0" + zeros + "\n0.01" + zeros + "\n"},
-      {"kinetics", "check", "check\nendheader\ntime" + moments + "\n0" + zeros + "\n0.01" + zeros + "\n"}};
-  for (server::RequestPart& p : extraParts()) parts.push_back(std::move(p));
   try {
-    (void)server::decodeParts(model, endpoint, parts, limits_);
-  } catch (const server::RequestError& e) {
+    decoded_ = service::decodeOptions(endpoint, extraParts(), limits_);
+  } catch (const service::RequestError& e) {
     std::string message = "the request options are not valid:";
-    for (const server::ProblemItem& item : e.problem().errors) {
+    for (const service::ProblemItem& item : e.problem().errors) {
       message += "\n  " + (item.part == "subject" ? subject_origin_ : originOf(item.pointer)) + ": ";
       message += item.pointer.empty() ? item.message : item.pointer + ": " + item.message;
     }
@@ -169,20 +150,21 @@ std::string TrialOptions::mergeIntoBody(const std::string& body) const {
   return doc.dump();
 }
 
-server::Request TrialOptions::decode(const Model& model, server::Endpoint endpoint, const TrialSource& t) const {
+service::Request TrialOptions::decode(const Model& model, service::Endpoint endpoint, const TrialSource& t) const {
   if (!t.json.empty()) {
     const std::string body = readFile(t.json);
-    return server::decodeRequest(model, endpoint, options_.empty() && subject_.empty() ? body : mergeIntoBody(body), limits_);
+    return service::decodeRequest(model, endpoint, options_.empty() && subject_.empty() ? body : mergeIntoBody(body), limits_);
   }
-  std::vector<server::RequestPart> parts;
+  std::vector<service::RequestPart> parts;
   if (!t.thesis.empty()) {
     parts.push_back({"thesis", fileName(t.thesis), readFile(t.thesis)});
   } else {
     parts.push_back({"kinematics", fileName(t.kinematics), readFile(t.kinematics)});
     if (!t.kinetics.empty()) parts.push_back({"kinetics", fileName(t.kinetics), readFile(t.kinetics)});
   }
-  for (server::RequestPart& p : extraParts()) parts.push_back(std::move(p));
-  return server::decodeParts(model, endpoint, parts, limits_);
+  if (decoded_) return service::decodeParts(model, endpoint, parts, limits_, &*decoded_);
+  for (service::RequestPart& p : extraParts()) parts.push_back(std::move(p));  // not prepared: decoded with the trial
+  return service::decodeParts(model, endpoint, parts, limits_);
 }
 
 }  // namespace lemmm::cli

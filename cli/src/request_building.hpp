@@ -4,13 +4,14 @@
 // of a multipart request (decodeParts), a JSON trial the body (decodeRequest); --options and the option
 // flags become the options part (or the body's keys options, outputs, events), --subject the subject part
 // (or the body's subject).
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "api.hpp"
+#include "lemmm/service/api.hpp"
 #include "command_line.hpp"
-#include "request_decoder.hpp"
+#include "lemmm/service/request_decoder.hpp"
 #include "trial_sources.hpp"
 
 namespace lemmm::cli {
@@ -24,17 +25,18 @@ class TrialOptions {
   // for a file that cannot be read or an options file that is not a JSON object.
   explicit TrialOptions(const CliConfig& config);
 
-  // Decodes the options, outputs, events and subject once, on a two-frame trial of zeros, so that a bad
-  // value stops the command (exit 2) before any trial instead of failing every one. Throws UsageError
-  // with the decoder's messages, each naming the flag or file it came from.
-  void check(const Model& model, server::Endpoint endpoint) const;
+  // Decodes the options, outputs, events and subject once for the batch (service::decodeOptions), so that
+  // a bad value stops the command (exit 2) before any trial instead of failing every one, and no trial
+  // parses them again. Throws UsageError with the decoder's messages, each naming the flag or file it
+  // came from.
+  void prepare(service::Endpoint endpoint);
 
-  // The request of one trial. Throws server::RequestError (what the server would answer with a 4xx) and
+  // The request of one trial. Throws service::RequestError (what the server would answer with a 4xx) and
   // std::runtime_error (a file that cannot be read).
-  server::Request decode(const Model& model, server::Endpoint endpoint, const TrialSource& trial) const;
+  service::Request decode(const Model& model, service::Endpoint endpoint, const TrialSource& trial) const;
 
  private:
-  std::vector<server::RequestPart> extraParts() const;  // the options and subject parts
+  std::vector<service::RequestPart> extraParts() const;  // the options and subject parts
   std::string mergeIntoBody(const std::string& body) const;
   std::string originOf(const std::string& pointer) const;
 
@@ -43,8 +45,8 @@ class TrialOptions {
   std::string subject_;        // the subject's text (ScaleSet XML or JSON); empty: none
   std::string subject_origin_; // "--subject FILE"
   std::vector<std::pair<std::string, std::string>> origins_;  // pointer set by a flag -> the flag
-  bool suffixed_events_ = false;  // events keys carry _r/_l
-  server::RequestLimits limits_;
+  service::RequestLimits limits_;
+  std::optional<service::DecodedOptions> decoded_;  // prepare(): the options and subject parts, decoded
 };
 
 }  // namespace lemmm::cli

@@ -11,14 +11,14 @@
 namespace lemmm::cli {
 namespace {
 
-using server::ComputeResult;
-using server::Quantity;
-using server::SideResult;
+using service::ComputeResult;
+using service::Quantity;
+using service::SideResult;
 
 // The slot of (muscle, quantity, component) in the result, or -1 when the muscle has no such series.
 long findSlot(const ComputeResult& res, std::size_t muscle, Quantity q, int component) {
   for (std::size_t s = 0; s < res.slots.size(); ++s) {
-    const server::SeriesSlot& slot = res.slots[s];
+    const service::SeriesSlot& slot = res.slots[s];
     if (slot.muscle == muscle && slot.quantity == q && (q != Quantity::MomentVectors || slot.component == component))
       return static_cast<long>(s);
   }
@@ -32,7 +32,7 @@ int componentIndex(std::string_view key) {
 }
 
 // theta.csv: theta1..theta8, the coordinates as computed (joint convention) and the patella angle.
-std::string thetaFile(const server::Request& req, const ComputeResult& res) {
+std::string thetaFile(const service::Request& req, const ComputeResult& res) {
   std::vector<std::string> ids;
   std::vector<std::pair<const SideResult*, int>> columns;  // coordinate index, -1: the patella angle
   for (const SideResult& side : res.sides)
@@ -47,7 +47,7 @@ std::string thetaFile(const server::Request& req, const ComputeResult& res) {
   });
 }
 
-std::string muscleFile(const Model& model, const server::Request& req, const ComputeResult& res, const formats::ThesisOutputSeries& file,
+std::string muscleFile(const Model& model, const service::Request& req, const ComputeResult& res, const formats::ThesisOutputSeries& file,
                        Quantity q) {
   const int component = file.component.empty() ? 0 : componentIndex(file.component);
   std::vector<std::string> ids;
@@ -66,21 +66,21 @@ std::string muscleFile(const Model& model, const server::Request& req, const Com
 
 }  // namespace
 
-std::vector<Quantity> thesisQuantities(server::Endpoint endpoint) {
+std::vector<Quantity> thesisQuantities(service::Endpoint endpoint) {
   std::set<Quantity> qs;
   for (const formats::ThesisOutputSeries& s : formats::kThesisOutputSeries)
-    if (const auto q = server::quantityFromName(s.quantity); q && server::quantityStage(*q) <= server::endpointStage(endpoint)) qs.insert(*q);
+    if (const auto q = service::quantityFromName(s.quantity); q && service::quantityStage(*q) <= service::endpointStage(endpoint)) qs.insert(*q);
   return {qs.begin(), qs.end()};
 }
 
-void writeThesisFiles(const Model& model, const server::Request& req, const ComputeResult& res, const std::filesystem::path& dir) {
+void writeThesisFiles(const Model& model, const service::Request& req, const ComputeResult& res, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   for (const formats::ThesisOutputSeries& s : formats::kThesisOutputSeries) {
     std::string text;
     if (s.quantity == "coordinates") {
       text = thetaFile(req, res);
     } else {
-      const auto q = server::quantityFromName(s.quantity);
+      const auto q = service::quantityFromName(s.quantity);
       if (!q) throw std::logic_error("kThesisOutputSeries names an unknown quantity");
       if (std::find(req.outputs.begin(), req.outputs.end(), *q) == req.outputs.end()) continue;  // not computed by this command
       text = muscleFile(model, req, res, s, *q);

@@ -4,17 +4,17 @@
 #include <filesystem>
 #include <vector>
 
-#include "api.hpp"
+#include "lemmm/service/api.hpp"
 
 namespace lemmm::cli {
 
 // The quantities the thesis' files need that `endpoint` computes, in canonical order.
-std::vector<server::Quantity> thesisQuantities(server::Endpoint endpoint);
+std::vector<service::Quantity> thesisQuantities(service::Endpoint endpoint);
 
 // Writes <file>.csv (Lmt.csv ... MAankx.csv) into `dir` (created if missing) for every file whose series
 // the request computed (/geometry: Lmt, Vmt, theta and the moment files). A two-leg request has each
 // file's columns for the right leg, then the left, suffixed _r and _l as in the server's tables.
-void writeThesisFiles(const Model& model, const server::Request& request, const server::ComputeResult& result,
+void writeThesisFiles(const Model& model, const service::Request& request, const service::ComputeResult& result,
                       const std::filesystem::path& dir);
 
 }  // namespace lemmm::cli

@@ -27,7 +27,7 @@ std::string stem(const std::string& path, std::string_view suffix) {
 // The trials of a batch, keyed by their folder and name, as the files are found.
 class Collector {
  public:
-  explicit Collector(server::Endpoint endpoint) : endpoint_(endpoint) {}
+  explicit Collector(service::Endpoint endpoint) : endpoint_(endpoint) {}
 
   // A file of a trial; false if its name says no trial (<name>_ik.mot, <name>_id.sto, <name>.json).
   bool add(const fs::path& file) {
@@ -67,7 +67,7 @@ class Collector {
         // a JSON trial
       } else if (t.kinematics.empty()) {
         t.problem = "no kinematics file " + t.name + std::string(kIkSuffix) + " beside " + t.kinetics;
-      } else if (t.kinetics.empty() && endpoint_ == server::Endpoint::Forces) {
+      } else if (t.kinetics.empty() && endpoint_ == service::Endpoint::Forces) {
         t.problem = "no kinetics file " + t.name + std::string(kIdSuffix) + " beside " + t.kinematics + " (forces needs the joint torques)";
       }
       out.push_back(std::move(t));
@@ -76,7 +76,7 @@ class Collector {
   }
 
  private:
-  server::Endpoint endpoint_;
+  service::Endpoint endpoint_;
   std::map<std::string, TrialSource> found_;
 };
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lemmm/errors.hpp"
+
 namespace lemmm {
 
 std::vector<GaitEventProblem> checkGaitEvents(const GaitEvents& e) {
@@ -68,7 +70,7 @@ std::vector<double> gaitCyclePercent(const GaitEvents& e, const std::vector<doub
   return out;
 }
 
-std::vector<bool> stanceFrames(const GaitEvents& e, const std::vector<double>& time_s) {
+std::vector<bool> stanceFrames(const GaitEvents& e, const std::vector<double>& time_s, const std::vector<double>& pct) {
   if (e.toe_off_s.empty()) return {};
   // Toe-off percent of each cycle that has one, and their mean for the others.
   const auto toePercent = [&](const CycleAt& c) -> double {
@@ -85,7 +87,7 @@ std::vector<bool> stanceFrames(const GaitEvents& e, const std::vector<double>& t
   }
   const double mean = sum / count;
   std::vector<bool> out(time_s.size());
-  const std::vector<double> pct = gaitCyclePercent(e, time_s);
+  LEMMM_DEMAND(pct.size() == time_s.size(), "stanceFrames: one gait-cycle percent per time");
   for (std::size_t i = 0; i < time_s.size(); ++i) {
     const double p = toePercent(cycleAt(e.heel_strike_s, time_s[i]));
     out[i] = pct[i] < (p >= 0.0 ? p : mean);

@@ -5,12 +5,6 @@
 
 namespace lemmm {
 
-void failDemand(const char* condition, const char* why, const char* file, int line) {
-  char where[64];
-  std::snprintf(where, sizeof where, ":%d", line);
-  throw InternalError(std::string(file) + where + ": " + why + " (" + condition + ")");
-}
-
 std::optional<int> coordIndex(std::string_view id) noexcept {
   for (int i = 0; i < kNumCoords; ++i)
     if (kCoordIds[i] == id) return i;

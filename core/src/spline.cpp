@@ -1,5 +1,7 @@
 #include "lemmm/spline.hpp"
 
+#include "lemmm/errors.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -8,9 +10,10 @@ namespace lemmm {
 NaturalCubicSpline::NaturalCubicSpline(std::span<const double> x, std::span<const double> y)
     : x_(x.begin(), x.end()), y_(y.begin(), y.end()), m_(x.size(), 0.0) {
   const std::size_t n = x_.size();
-  if (n < 2 || y_.size() != n) throw std::invalid_argument("spline needs >= 2 knots and as many values");
+  // The model loader checks the knots (ModelError at their pointer): a violation here is a caller's bug.
+  LEMMM_DEMAND(n >= 2 && y_.size() == n, "spline needs >= 2 knots and as many values");
   for (std::size_t i = 1; i < n; ++i)
-    if (!(x_[i] > x_[i - 1])) throw std::invalid_argument("spline knots must be strictly increasing");
+    LEMMM_DEMAND(x_[i] > x_[i - 1], "spline knots must be strictly increasing");
   // Tridiagonal system for the second derivatives with m_0 = m_{n-1} = 0 (natural end conditions).
   std::vector<double> u(n, 0.0);
   for (std::size_t i = 1; i + 1 < n; ++i) {

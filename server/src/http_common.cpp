@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "http_context.hpp"
-#include "response_writer.hpp"
+#include "lemmm/service/response_writer.hpp"
 #include "routes.hpp"
 
 namespace lemmm::server {

@@ -7,7 +7,7 @@
 //   http_prerouting.cpp before routing: request id, CORS, framing checks; after the response: the log
 //                       line and metrics; cpp-httplib's error and exception handlers.
 //   http_routes.cpp     the route table's handlers: the compute endpoints (body -> decodeRequest ->
-//                       Service::compute -> writeResponse), the GET resources, 404/405/OPTIONS.
+//                       Engine::compute -> Engine::write), the GET resources, 404/405/OPTIONS.
 //   http_common.cpp     what both use: problem answers, body reading under limits, authorization.
 //   http_linger.cpp     the lingering close of a connection whose request body was not read to its end.
 #include <atomic>
@@ -15,13 +15,11 @@
 #include <string>
 
 #include "http_server.hpp"
+#include "lemmm/service/engine.hpp"
+#include "lemmm/service/problems.hpp"
+#include "lemmm/service/request_decoder.hpp"
 #include "metrics.hpp"
-#include "model_cache.hpp"
-#include "problems.hpp"
-#include "provenance.hpp"
-#include "request_decoder.hpp"
-#include "service.hpp"
-// After Eigen (included by service.hpp): httplib.h brings <resolv.h>, whose `_res` macro breaks Eigen's
+// After Eigen (included by engine.hpp): httplib.h brings <resolv.h>, whose `_res` macro breaks Eigen's
 // headers when they come later.
 #include <httplib.h>
 
@@ -39,15 +37,12 @@ class HttpServer : public httplib::Server {
 
 struct HttpContext {
   const ServerConfig& cfg;
-  const Model& model;
-  Service& service;
+  Engine& engine;  // the model, the pool, the subjects' models, the provenance
   Metrics& metrics;
   const std::string& openapi_yaml;
   Clock::duration request_timeout;
   bool any_origin;  // cfg.cors_origins holds "*"
-  ModelCache& models;               // subjects' derived models
   const std::string& bundled_trial;  // data/trials/winter_gait.json, for GET /trials/winter_gait.json
-  const Provenance& provenance;      // the model file's name and hash, for every response's meta
   std::size_t ready_queue_threshold; // /readyz: 503 while more frame chunks wait for a worker
 };
 

@@ -6,7 +6,7 @@
 
 #include "http_context.hpp"
 #include "request_log.hpp"
-#include "response_writer.hpp"
+#include "lemmm/service/response_writer.hpp"
 #include "routes.hpp"
 
 namespace lemmm::server {
@@ -196,14 +196,17 @@ void installPreRouting(HttpServer& svr, HttpContext& ctx) {
   svr.set_error_handler(httplib::Server::HandlerWithResponse(
       [&ctx](const httplib::Request& req, httplib::Response& res) { return answerHttpError(ctx, req, res); }));
   svr.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
-    std::string what = "unknown error";
+    std::string what = "unknown error", note;
     try {
       if (ep) std::rethrow_exception(ep);
+    } catch (const InternalError& e) {
+      what = e.what();
+      note = e.where();  // the source file and line go to the log, never into the answer
     } catch (const std::exception& e) {
       what = e.what();
     } catch (...) {
     }
-    requestScope().note = what;
+    requestScope().note = note.empty() ? what : what + " at " + note;
     sendProblem(res, ProblemKind::InternalError, what);
   });
 }

@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "http_context.hpp"
-#include "request_decoder.hpp"
-#include "response_format.hpp"
-#include "response_writer.hpp"
+#include "lemmm/service/request_decoder.hpp"
+#include "negotiate.hpp"
+#include "lemmm/service/response_writer.hpp"
 #include "routes.hpp"
 #include "web_assets.hpp"
 
@@ -60,44 +60,37 @@ void serveCompute(HttpContext& ctx, Endpoint ep, const httplib::Request& http, B
   try {
     const Negotiated format = negotiate(ep, http.get_header_value("Accept"), http.get_param_value("format"), http.get_param_value("quantity"),
                                         http.get_param_value("coordinate"), http.get_param_value("component"));
-    auto payload = std::make_shared<std::pair<Request, ComputeResult>>();
+    const Model& model = ctx.engine.model();
     const RequestLimits limits{ctx.cfg.max_frames, ctx.cfg.allow_ipopt};
-    payload->first = http.is_multipart_form_data() ? decodeParts(ctx.model, ep, parts, limits) : decodeRequest(ctx.model, ep, b.body, limits);
+    Request request = http.is_multipart_form_data() ? decodeParts(model, ep, parts, limits) : decodeRequest(model, ep, b.body, limits);
     std::string().swap(b.body);  // the trial is decoded: do not hold the text while computing
     parts.clear();
-    ctx.models.resolve(payload->first);
-    if (format.table) payload->first.outputs = {format.table->quantity};
-    payload->second = ctx.service.compute(ctx.model, payload->first, deadline, &ctx.metrics.framesProcessed());
-    const ComputeResult& c = payload->second;
-    const std::size_t frames = c.frames * c.sides.size();
-    tl.frames = frames;
-    ctx.metrics.recordFrames(endpointPath(ep), frames);
+    const DocumentChoice document{format.format, format.table.value_or(TableChoice{})};
+    auto computed = std::make_shared<const Computed>(ctx.engine.compute(std::move(request), document, deadline, &ctx.metrics.framesProcessed()));
+    const Computed& c = *computed;
+    tl.frames = c.frames();
+    ctx.metrics.recordFrames(endpointPath(ep), c.frames());
     std::array<std::uint64_t, Metrics::kStatuses> counts{};
-    for (const SideResult& side : c.sides)
+    for (const SideResult& side : c.result.sides)
       for (const FrameSummary& s : side.summary) ++counts[static_cast<std::size_t>(s.status)];
     if (ep == Endpoint::Forces) ctx.metrics.recordSolverStatuses(counts);
     res.status = 200;
     if (format.table) {
-      res.set_header("X-Lemmm-Meta", metaHeader(ctx.provenance, payload->first));
-      res.set_content(encodeTable(ctx.model, payload->first, c, format.format, *format.table, &ctx.provenance),
-                      format.format == ResponseFormat::Csv ? kCsvType : kStorageType);
+      res.set_header("X-Lemmm-Meta", metaHeader(ctx.engine.provenance(), c.request));
+      res.set_content(ctx.engine.document(c), format.format == ResponseFormat::Csv ? kCsvType : kStorageType);
       return;
     }
-    const std::size_t estimate = frames * (c.slots.size() + 30) * 20;
-    if (estimate <= kStreamAboveBytes) {
-      res.set_content(encodeResponse(ctx.model, payload->first, c, &ctx.provenance), kJson);
+    if (Engine::estimatedBytes(c) <= kStreamAboveBytes) {
+      res.set_content(ctx.engine.document(c), kJson);
       return;
     }
     // Streamed: written in ~64 KiB pieces as it is formatted (gzip'ed on the fly if asked).
-    res.set_chunked_content_provider(kJson, [&ctx, payload](std::size_t, httplib::DataSink& sink) {
+    res.set_chunked_content_provider(kJson, [&ctx, computed](std::size_t, httplib::DataSink& sink) {
       try {
-        writeResponse(
-            ctx.model, payload->first, payload->second,
-            [&sink](std::string_view piece) {
-              requestScope().streamed_bytes += piece.size();
-              return sink.write(piece.data(), piece.size());
-            },
-            &ctx.provenance);
+        ctx.engine.write(*computed, [&sink](std::string_view piece) {
+          requestScope().streamed_bytes += piece.size();
+          return sink.write(piece.data(), piece.size());
+        });
       } catch (const std::exception& e) {
         requestScope().note = std::string("response abandoned: ") + e.what();
         return false;  // the client went away: close the connection
@@ -165,7 +158,7 @@ httplib::Server::HandlerWithContentReader modelHandler(HttpContext& ctx) {
     } else {
       try {
         const ModelQuery q = decodeModelQuery(b.body);
-        const std::shared_ptr<const Model> m = ctx.models.get(q.subject, q.side);
+        const std::shared_ptr<const Model> m = ctx.engine.models().get(q.subject, q.side);
         res.set_content(encodeModel(*m, &q.subject, q.side), kJson);
       } catch (const RequestError& e) {
         sendProblem(res, e.problem());
@@ -238,20 +231,20 @@ httplib::Server::Handler getHandler(HttpContext& ctx, const Route& route) {
         // 503 once SIGTERM arrived (the shutdown delay and the drain), so that a load balancer stops sending work.
         const bool draining = ctx.metrics.draining();
         res.status = draining ? 503 : 200;
-        res.set_content(encodeHealth(ctx.model, ctx.service.pool().threadCount(), draining ? "draining" : "ok"), kJson);
+        res.set_content(encodeHealth(ctx.engine.model(), ctx.engine.pool().threadCount(), draining ? "draining" : "ok"), kJson);
       };
     case Resource::Live:
       // The process runs and answers: nothing else is asked (no worker, no lock), until it exits.
       return [](const httplib::Request&, httplib::Response& res) { res.set_content("{\"status\":\"alive\"}", kJson); };
     case Resource::Ready:
       return [&ctx](const httplib::Request&, httplib::Response& res) {
-        const std::size_t depth = ctx.service.pool().queueDepth();
+        const std::size_t depth = ctx.engine.pool().queueDepth();
         const char* status = ctx.metrics.draining() ? "draining" : (depth > ctx.ready_queue_threshold ? "busy" : "ready");
         res.status = std::string_view(status) == "ready" ? 200 : 503;
         res.set_content(encodeReadiness(status, depth, ctx.ready_queue_threshold), kJson);
       };
     case Resource::Model:
-      return [json = std::make_shared<const std::string>(encodeModel(ctx.model))](const httplib::Request&, httplib::Response& res) {
+      return [json = std::make_shared<const std::string>(encodeModel(ctx.engine.model()))](const httplib::Request&, httplib::Response& res) {
         res.set_content(*json, kJson);
       };
     case Resource::OpenApi:

@@ -89,7 +89,7 @@ void watchSignals(HttpServer& svr, Metrics& metrics, const ServerConfig& cfg, co
 
 }  // namespace
 
-int runServer(const ServerConfig& cfg, const Model& model, const std::string& openapi_yaml, std::shared_ptr<const EmgTiming> emg) {
+int runServer(const ServerConfig& cfg, const LoadedModel& loaded, const std::string& openapi_yaml, std::shared_ptr<const EmgTiming> emg) {
   // SIGTERM/SIGINT are taken by one thread with sigwait: block them before any thread exists, so that
   // every thread (workers, connections) inherits the mask.
   sigset_t stopSignals;
@@ -100,28 +100,25 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
   pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
   std::signal(SIGPIPE, SIG_IGN);
 
-  WorkerPool pool(cfg.threads, cfg.queue_capacity);
   // Ipopt's frames are solved one at a time (MUMPS is not thread-safe): they get a lane of one worker of
   // their own, so that they never occupy the pool's workers and a default-solver request never waits.
-  std::optional<WorkerPool> ipoptLane;
-  if (cfg.allow_ipopt) ipoptLane.emplace(1, cfg.queue_capacity);
-  Service service(model, pool, std::move(emg), ipoptLane ? &*ipoptLane : nullptr);
-  Metrics metrics(pool, ipoptLane ? &*ipoptLane : nullptr);
+  const Model& model = *loaded.model;
+  Engine engine(model, loaded.provenance, EngineConfig{cfg.threads, cfg.queue_capacity, cfg.allow_ipopt}, std::move(emg));
+  const Provenance& provenance = engine.provenance();
+  Metrics metrics(engine.pool(), engine.ipoptLane());
   HttpServer svr;
   const std::size_t connections = std::max<std::size_t>(cfg.connection_threads, 4);
   configure(svr, cfg, connections, cfg.max_body_bytes);
-  ModelCache models(model);
   const std::string bundledTrial = readTextFile(defaultDataDir() + "/trials/winter_gait.json");
-  const Provenance provenance{model.name, cfg.model_sha256.empty() ? sha256Hex(readTextFile(model.source)) : cfg.model_sha256};
   const BuildInfo& build = buildInfo();
   metrics.setBuildInfo({{"version", std::string(build.server_version)},
                         {"api_version", std::string(build.api_version)},
                         {"git_commit", std::string(build.git_commit)},
                         {"model", model.name},
                         {"model_sha256", provenance.model_sha256}});
-  HttpContext ctx{cfg, model, service, metrics, openapi_yaml, duration(cfg.request_timeout_s),
-                  std::find(cfg.cors_origins.begin(), cfg.cors_origins.end(), "*") != cfg.cors_origins.end(), models, bundledTrial,
-                  provenance, cfg.ready_queue_threshold > 0 ? cfg.ready_queue_threshold : std::max<std::size_t>(1, cfg.queue_capacity / 2)};
+  HttpContext ctx{cfg, engine, metrics, openapi_yaml, duration(cfg.request_timeout_s),
+                  std::find(cfg.cors_origins.begin(), cfg.cors_origins.end(), "*") != cfg.cors_origins.end(), bundledTrial,
+                  cfg.ready_queue_threshold > 0 ? cfg.ready_queue_threshold : std::max<std::size_t>(1, cfg.queue_capacity / 2)};
   installPreRouting(svr, ctx);
   installRoutes(svr, ctx);
   HttpServer admin;
@@ -145,8 +142,8 @@ int runServer(const ServerConfig& cfg, const Model& model, const std::string& op
                                 {"model_sha256", jsonString(provenance.model_sha256)},
                                 {"muscles", std::to_string(model.muscles.size())},
                                 {"model_file", jsonString(model.source)},
-                                {"threads", std::to_string(pool.threadCount())},
-                                {"ipopt_lane", ipoptLane ? "true" : "false"},
+                                {"threads", std::to_string(engine.pool().threadCount())},
+                                {"ipopt_lane", engine.ipoptLane() ? "true" : "false"},
                                 {"connection_threads", std::to_string(connections)},
                                 {"max_body_bytes", std::to_string(cfg.max_body_bytes)},
                                 {"max_frames", std::to_string(cfg.max_frames)},

@@ -7,8 +7,11 @@
 
 #include "lemmm/emg_timing.hpp"
 #include "lemmm/model.hpp"
+#include "lemmm/service/engine.hpp"
 
 namespace lemmm::server {
+
+using namespace lemmm::service;  // the server speaks HTTP for the service's types
 
 // Every limit of the server, with its default (docs/api.md "Limits"; lemmm-server --help).
 struct ServerConfig {
@@ -18,7 +21,7 @@ struct ServerConfig {
   std::size_t queue_capacity = 4096;        // frame chunks waiting; beyond it requests get 503 + Retry-After
   std::size_t connection_threads = 128;     // HTTP connections served at once (more wait to be accepted)
   std::size_t max_body_bytes = 64u << 20;   // request body limit (413 above it)
-  std::size_t max_frames = 100000;          // frames per request (413 above it)
+  std::size_t max_frames = kDefaultMaxFrames; // frames per request (413 above it)
   std::size_t max_inflight_body_bytes = std::size_t{1} << 30;  // bodies held at once by all connections (503 above)
   double request_timeout_s = 120.0;         // body read + queueing + computing (408 / 503 when exceeded)
   int read_timeout_s = 5;                   // idle time allowed between two reads of a request
@@ -34,7 +37,6 @@ struct ServerConfig {
   bool log_requests = true;                 // one JSON line per request on stderr
   std::string model_path;
   std::string emg_timing_path;              // normative EMG timing for /forces with gait events ("": none)
-  std::string model_sha256;                 // of the model file's bytes (main reads them once); "": hashed from model.source
 };
 
 // Serves until SIGTERM or SIGINT, then shuts down: for cfg.shutdown_delay_s it keeps accepting and serving
@@ -43,8 +45,9 @@ struct ServerConfig {
 // if a port cannot be bound). If the drain exceeds cfg.drain_timeout_s the process exits with status 1,
 // saying how many requests were abandoned. A second signal during the delay starts the drain at once; one
 // during the drain exits 1.
-// `emg` (may be null): the normative EMG timing /forces requests with gait events are compared with.
-int runServer(const ServerConfig& cfg, const Model& model, const std::string& openapi_yaml,
+// `model`: the model file as loadModelFile read it (parsed and hashed once). `emg` (may be null): the
+// normative EMG timing /forces requests with gait events are compared with.
+int runServer(const ServerConfig& cfg, const LoadedModel& model, const std::string& openapi_yaml,
               std::shared_ptr<const EmgTiming> emg = nullptr);
 
 // GET `path` on 127.0.0.1 (lemmm-server --probe, the container's health check), on cfg.admin_port when

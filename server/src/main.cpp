@@ -8,7 +8,7 @@
 #include "cpu_quota.hpp"
 #include "http_server.hpp"
 #include "lemmm/model_io.hpp"
-#include "provenance.hpp"
+#include "lemmm/service/engine.hpp"
 #include "server_flags.hpp"
 
 namespace lemmm::server {
@@ -40,11 +40,9 @@ int main(int argc, char** argv) {
     case ParsedFlags::Action::Serve: break;
   }
   // The model file is read once: its bytes are parsed and hashed (the responses' provenance).
-  std::shared_ptr<const lemmm::Model> model;
+  lemmm::service::LoadedModel model;
   try {
-    const std::string text = lemmm::readDataFile(cfg.model_path, "model");
-    model = lemmm::parseModel(text, cfg.model_path);
-    cfg.model_sha256 = lemmm::server::sha256Hex(text);
+    model = lemmm::service::loadModelFile(cfg.model_path);
   } catch (const lemmm::ModelError& e) {
     std::fprintf(stderr, "lemmm-server: cannot load model %s: %s\n", cfg.model_path.c_str(), e.what());
     return 1;
@@ -58,5 +56,5 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  return lemmm::server::runServer(cfg, *model, lemmm::server::kOpenApiYaml, std::move(emg));
+  return lemmm::server::runServer(cfg, model, lemmm::server::kOpenApiYaml, std::move(emg));
 }

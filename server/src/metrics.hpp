@@ -13,9 +13,11 @@
 #include <vector>
 
 #include "lemmm/optimization.hpp"
-#include "worker_pool.hpp"
+#include "lemmm/service/worker_pool.hpp"
 
 namespace lemmm::server {
+
+using namespace lemmm::service;  // the server speaks HTTP for the service's types
 
 class Metrics {
  public:

@@ -5,9 +5,11 @@
 #include <utility>
 #include <vector>
 
-#include "json_writer.hpp"  // jsonString: log field values are raw JSON
+#include "lemmm/service/json_writer.hpp"  // jsonString: log field values are raw JSON
 
 namespace lemmm::server {
+
+using namespace lemmm::service;  // the server speaks HTTP for the service's types
 
 // A client's X-Request-Id is kept if it is 1-128 characters of [A-Za-z0-9._:-]; anything else (or none)
 // gets a fresh random id (UUID version 4 text), so that ids stay safe to log and to echo.

@@ -7,9 +7,11 @@
 #include <string_view>
 #include <vector>
 
-#include "api.hpp"
+#include "lemmm/service/api.hpp"
 
 namespace lemmm::server {
+
+using namespace lemmm::service;  // the server speaks HTTP for the service's types
 
 // What a route serves.
 enum class Resource : std::uint8_t { Compute, Health, Live, Ready, Model, OpenApi, Metrics, BundledTrial, WebApp };
@@ -32,9 +34,9 @@ struct Route {
 inline constexpr std::string_view kApiPrefix = "/v1";
 
 inline constexpr std::array<Route, 13> kRoutes = {{
-    {"/geometry", Resource::Compute, Endpoint::Geometry, true, true, false},
-    {"/muscle-state", Resource::Compute, Endpoint::MuscleState, true, true, false},
-    {"/forces", Resource::Compute, Endpoint::Forces, true, true, false},
+    {endpointPath(Endpoint::Geometry), Resource::Compute, Endpoint::Geometry, true, true, false},
+    {endpointPath(Endpoint::MuscleState), Resource::Compute, Endpoint::MuscleState, true, true, false},
+    {endpointPath(Endpoint::Forces), Resource::Compute, Endpoint::Forces, true, true, false},
     {"/model", Resource::Model, Endpoint::Geometry, true, true, false},
     {"/openapi.yaml", Resource::OpenApi, Endpoint::Geometry, true, true, false},
     {"/trials/winter_gait.json", Resource::BundledTrial, Endpoint::Geometry, true, true, false},

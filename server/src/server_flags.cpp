@@ -6,9 +6,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "provenance.hpp"
+#include "lemmm/service/provenance.hpp"
 
 namespace lemmm::server {
+
+static_assert(kDefaultMaxFrames == 100000, "the --max-frames help text states the default");
 namespace {
 
 bool parseCount(const char* s, std::size_t& out, std::size_t min, std::size_t max) {

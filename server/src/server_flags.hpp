@@ -9,6 +9,8 @@
 
 namespace lemmm::server {
 
+using namespace lemmm::service;  // the server speaks HTTP for the service's types
+
 struct ParsedFlags {
   enum class Action { Serve, Probe, Help, Version, Error } action = Action::Serve;
   std::string probe_path = "/livez";  // --probe[=PATH]

@@ -29,7 +29,7 @@ TEST(CommandLine, OneTrialByItsFilesWithOptionFlags) {
   const CliConfig c = parse({"forces", "--kinematics", "walk_ik.mot", "--kinetics=walk_id.sto", "--criterion", "stress", "--exponent", "3",
                              "--reserve-torque", "2.5", "--heel-strike-l", "0.1,1.2", "--outputs", "force,activation", "-j", "3"})
                           .config;
-  EXPECT_EQ(c.endpoint, server::Endpoint::Forces);
+  EXPECT_EQ(c.endpoint, service::Endpoint::Forces);
   EXPECT_EQ(c.kinematics, "walk_ik.mot");
   EXPECT_EQ(c.kinetics, "walk_id.sto");
   EXPECT_EQ(c.jobs, 3u);
@@ -48,10 +48,10 @@ TEST(CommandLine, OneTrialByItsFilesWithOptionFlags) {
 TEST(CommandLine, TablesAreNegotiatedAsTheServerDoes) {
   CliConfig c = parse({"geometry", "--trial", "t.json", "--format", "csv", "--quantity", "moment_arms", "--coordinate", "knee_angle"}).config;
   EXPECT_EQ(c.format, OutputFormat::Csv);
-  EXPECT_EQ(c.table.quantity, server::Quantity::MomentArms);
+  EXPECT_EQ(c.table.quantity, service::Quantity::MomentArms);
   EXPECT_EQ(c.table.component, 3);  // knee_angle
   c = parse({"muscle-state", "--trial", "t.json", "--format", "sto"}).config;
-  EXPECT_EQ(c.table.quantity, server::Quantity::StaticForce);  // the endpoint's default
+  EXPECT_EQ(c.table.quantity, service::Quantity::StaticForce);  // the endpoint's default
   EXPECT_EQ(refusal({"geometry", "--trial", "t.json", "--format", "csv", "--quantity", "force"}), "--quantity: \"force\" is not computed by /geometry");
   EXPECT_EQ(refusal({"forces", "--trial", "t.json", "--format", "csv", "--quantity", "moment_vectors"}),
             "--component: moment_vectors needs --component hip_x, hip_y, hip_z, knee_z, ankle_z or subtalar_x");

@@ -27,7 +27,7 @@ class TrialSources : public ::testing::Test {
     std::ofstream(p) << "x";
     return p.string();
   }
-  CliConfig batch(std::vector<std::string> inputs, server::Endpoint e = server::Endpoint::Forces) {
+  CliConfig batch(std::vector<std::string> inputs, service::Endpoint e = service::Endpoint::Forces) {
     CliConfig c;
     c.endpoint = e;
     c.inputs = std::move(inputs);
@@ -67,7 +67,7 @@ TEST_F(TrialSources, AnUnpairedFileIsATrialThatFailsNotACommandLineError) {
   ASSERT_EQ(t.size(), 2u);
   EXPECT_EQ(t[0].problem, "no kinematics file run_ik.mot beside " + (dir_ / "run_id.sto").string());
   EXPECT_EQ(t[1].problem, "no kinetics file walk_id.sto beside " + (dir_ / "walk_ik.mot").string() + " (forces needs the joint torques)");
-  t = findTrials(batch({(dir_ / "walk_ik.mot").string()}, server::Endpoint::Geometry));
+  t = findTrials(batch({(dir_ / "walk_ik.mot").string()}, service::Endpoint::Geometry));
   ASSERT_EQ(t.size(), 1u);
   EXPECT_TRUE(t[0].problem.empty()) << "geometry needs no kinetics";
 }

@@ -3,10 +3,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "request_decoder.hpp"
+#include "lemmm/service/request_decoder.hpp"
 #include "test_support.hpp"
 
-namespace lemmm::server::requests {
+namespace lemmm::service::requests {
 
 
 // Three frames, two coordinates, two torques.
@@ -29,4 +29,4 @@ inline Problem rejection(const std::string& body, Endpoint e = Endpoint::Geometr
   return accepted;
 }
 
-}  // namespace lemmm::server::requests
+}  // namespace lemmm::service::requests

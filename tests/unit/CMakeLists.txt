@@ -20,15 +20,19 @@ lemmm_test(solver_tests LABEL unit
           optimization/frame_policy_test.cpp
   LIBS lemmm_core)
 target_include_directories(solver_tests PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
+# service/: one test file per source file (tests/unit/service/).
+lemmm_test(service_tests LABEL unit
+  SOURCES request_decoder_test.cpp response_writer_test.cpp service_test.cpp problem_catalogue_test.cpp
+          provenance_test.cpp model_cache_test.cpp
+  LIBS lemmm_service)
+target_compile_definitions(service_tests PRIVATE LEMMM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+lemmm_test(concurrency_tests LABEL concurrency SOURCES concurrency_test.cpp worker_pool_test.cpp LIBS lemmm_service)
+lemmm_test(validation_tests LABEL unit SOURCES validation_test.cpp LIBS lemmm_core)
+# server/: HTTP, flags, metrics, the CPU quota (tests/unit/server/).
 if(LEMMM_BUILD_SERVER)
-  lemmm_test(service_tests LABEL unit
-    SOURCES request_decoder_test.cpp response_writer_test.cpp service_test.cpp observability_test.cpp problem_catalogue_test.cpp
-            provenance_test.cpp cpu_quota_test.cpp server_flags_test.cpp model_cache_test.cpp
-    LIBS lemmm_service)
-  target_compile_definitions(service_tests PRIVATE LEMMM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  lemmm_test(http_tests LABEL unit SOURCES http_server_test.cpp LIBS lemmm_http)
-  lemmm_test(concurrency_tests LABEL concurrency SOURCES concurrency_test.cpp worker_pool_test.cpp LIBS lemmm_service)
-  lemmm_test(validation_tests LABEL unit SOURCES validation_test.cpp LIBS lemmm_core)
+  lemmm_test(http_tests LABEL unit SOURCES http_server_test.cpp observability_test.cpp cpu_quota_test.cpp server_flags_test.cpp
+             LIBS lemmm_http)
+  target_compile_definitions(http_tests PRIVATE LEMMM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 # Allocation counting replaces global operator new: its own binary, and not under sanitizers (they own
 # the allocator). It links its own build of the core with Eigen's run-time allocation guard

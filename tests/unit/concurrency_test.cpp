@@ -5,12 +5,12 @@
 #include <cstring>
 #include <thread>
 
-#include "request_decoder.hpp"
-#include "response_writer.hpp"
-#include "service.hpp"
+#include "lemmm/service/request_decoder.hpp"
+#include "lemmm/service/response_writer.hpp"
+#include "lemmm/service/engine.hpp"
 #include "test_support.hpp"
 
-namespace lemmm::server {
+namespace lemmm::service {
 namespace {
 
 std::string bundledBody() {
@@ -20,10 +20,10 @@ std::string bundledBody() {
   return ss.str();
 }
 
-std::string responseFor(Service& service, Endpoint e, const std::string& body) {
+std::string responseFor(Engine& engine, Endpoint e, const std::string& body) {
   const Model& m = test::bundledModel();
-  const Request r = decodeRequest(m, e, body);
-  return encodeResponse(m, r, service.compute(m, r));
+  Request r = decodeRequest(m, e, body);
+  return encodeResponse(m, r, engine.run(r));
 }
 
 TEST(Concurrency, ResultsAreIdenticalForAnyThreadCountAndUnderConcurrentRequests) {
@@ -31,14 +31,12 @@ TEST(Concurrency, ResultsAreIdenticalForAnyThreadCountAndUnderConcurrentRequests
   nlohmann::json withReserves = nlohmann::json::parse(body);
   withReserves["options"] = {{"reserves", true}};
   const std::string body2 = withReserves.dump();
-  WorkerPool serialPool(1, 4096);
-  Service serial(test::bundledModel(), serialPool);
+  Engine serial(test::bundledModel(), {}, {1, 4096});
   const std::string refForces = responseFor(serial, Endpoint::Forces, body);
   const std::string refReserves = responseFor(serial, Endpoint::Forces, body2);
   const std::string refState = responseFor(serial, Endpoint::MuscleState, body);
   for (std::size_t threads : {2u, 3u, 8u}) {
-    WorkerPool workers(threads, 4096);
-    Service pool(test::bundledModel(), workers);
+      Engine pool(test::bundledModel(), {}, {threads, 4096});
     std::vector<std::thread> clients;
     std::vector<std::string> got(12);
     for (std::size_t c = 0; c < got.size(); ++c)
@@ -62,11 +60,9 @@ TEST(Concurrency, IpoptRequestsAreSerializedSafely) {
     for (auto& s : j[block]) s = std::vector<double>(s.begin() + 50, s.begin() + 60);
   j["time"] = std::vector<double>(j["time"].begin() + 50, j["time"].begin() + 60);
   const std::string body = j.dump();
-  WorkerPool serialPool(1, 1024);
-  Service serial(test::bundledModel(), serialPool);
+  Engine serial(test::bundledModel(), {}, {1, 1024});
   const std::string ref = responseFor(serial, Endpoint::Forces, body);
-  WorkerPool workers(4, 1024);
-  Service pool(test::bundledModel(), workers);
+  Engine pool(test::bundledModel(), {}, {4, 1024});
   std::vector<std::thread> clients;
   std::vector<std::string> got(4);
   for (std::size_t c = 0; c < got.size(); ++c) clients.emplace_back([&, c] { got[c] = responseFor(pool, Endpoint::Forces, body); });
@@ -75,4 +71,4 @@ TEST(Concurrency, IpoptRequestsAreSerializedSafely) {
 }
 
 }  // namespace
-}  // namespace lemmm::server
+}  // namespace lemmm::service

@@ -51,7 +51,8 @@ class LoopbackServer : public ::testing::Test {
     cfg_.threads = 2;
     cfg_.log_requests = false;
     cfg_.shutdown_delay_s = 0;  // SIGTERM drains at once (the delay has its own contract test)
-    server_ = std::thread([this] { rc_ = runServer(cfg_, test::bundledModel(), "openapi: 3.1.0\n"); });
+    static const LoadedModel model = loadModelFile(defaultModelPath());
+    server_ = std::thread([this] { rc_ = runServer(cfg_, model, "openapi: 3.1.0\n"); });
     httplib::Client c = client();
     for (int i = 0; i < 200; ++i) {
       if (const auto r = c.Get("/healthz"); r && r->status == 200) return;

@@ -1,12 +1,12 @@
 // ModelCache (server/src/model_cache.cpp): a subject seen before is never rebuilt (issue 13), each leg takes
 // its own side's factors, and the least recently used model goes when the cache is full.
-#include "model_cache.hpp"
+#include "lemmm/service/model_cache.hpp"
 
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
 
-namespace lemmm::server {
+namespace lemmm::service {
 namespace {
 
 Subject uniformSubject(double s) {
@@ -65,4 +65,4 @@ TEST(ModelCache, ResolveGivesEachSideItsOwnModelAndNothingWithoutASubject) {
 }
 
 }  // namespace
-}  // namespace lemmm::server
+}  // namespace lemmm::service

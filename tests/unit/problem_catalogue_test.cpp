@@ -10,9 +10,9 @@
 #include <sstream>
 #include <string>
 
-#include "problems.hpp"
+#include "lemmm/service/problems.hpp"
 
-namespace lemmm::server {
+namespace lemmm::service {
 namespace {
 
 std::string readFile(const std::string& path) {
@@ -122,4 +122,4 @@ TEST(ProblemCatalogue, OpenApiAndApiDocsHoldTheTables) {
 }
 
 }  // namespace
-}  // namespace lemmm::server
+}  // namespace lemmm::service

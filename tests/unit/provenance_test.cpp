@@ -1,21 +1,21 @@
 // Provenance (server/src/provenance.cpp): the SHA-256 that tells model files apart, the meta block of a
 // response after defaults, its Storage header lines (which read back through lemmm's own reader) and
 // its ASCII-only header form.
-#include "provenance.hpp"
+#include "lemmm/service/provenance.hpp"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include "lemmm/formats/storage.hpp"
-#include "request_decoder.hpp"
-#include "response_format.hpp"
-#include "response_writer.hpp"
+#include "lemmm/service/request_decoder.hpp"
+#include "lemmm/service/tables.hpp"
+#include "lemmm/service/response_writer.hpp"
 #include "requests.hpp"
-#include "service.hpp"
+#include "lemmm/service/engine.hpp"
 #include "test_support.hpp"
 
-namespace lemmm::server {
+namespace lemmm::service {
 namespace {
 
 using nlohmann::json;
@@ -76,10 +76,9 @@ TEST(Provenance, TheMetaHeaderIsAsciiAndTheSameJson) {
 TEST(Provenance, ResponsesAndStorageTablesCarryIt) {
   const Model& m = test::bundledModel();
   const Provenance p{m.name, sha256Hex("x")};
-  const Request r = decodeRequest(m, Endpoint::Forces, requests::smallTrial().dump());
-  WorkerPool pool(1, 16);
-  Service service(m, pool);
-  const ComputeResult c = service.compute(m, r);
+  Request r = decodeRequest(m, Endpoint::Forces, requests::smallTrial().dump());
+  Engine engine(m, {}, {1, 16});
+  const ComputeResult c = engine.run(r);
   const json withMeta = json::parse(encodeResponse(m, r, c, &p));
   EXPECT_EQ(withMeta["meta"], json::parse(metaHeader(p, r)));
   EXPECT_FALSE(json::parse(encodeResponse(m, r, c)).contains("meta"));
@@ -95,4 +94,4 @@ TEST(Provenance, ResponsesAndStorageTablesCarryIt) {
 }
 
 }  // namespace
-}  // namespace lemmm::server
+}  // namespace lemmm::service

@@ -1,6 +1,6 @@
 // The trial validator (DESIGN section 6): every rejection with its status and pointer, and the decoding
 // of valid bodies.
-#include "request_decoder.hpp"
+#include "lemmm/service/request_decoder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include "requests.hpp"
 #include "test_support.hpp"
 
-namespace lemmm::server {
+namespace lemmm::service {
 namespace {
 
 using requests::rejection;
@@ -339,4 +339,4 @@ TEST(Validator, ASolverTheServerRefusesIs422AtOptionsSolver) {
 }
 
 }  // namespace
-}  // namespace lemmm::server
+}  // namespace lemmm::service

@@ -1,17 +1,17 @@
 // The documents the server writes: problem details and streamed responses.
-#include "response_writer.hpp"
+#include "lemmm/service/response_writer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
-#include "request_decoder.hpp"
-#include "service.hpp"
+#include "lemmm/service/request_decoder.hpp"
+#include "lemmm/service/engine.hpp"
 #include "requests.hpp"
 #include "test_support.hpp"
 
-namespace lemmm::server {
+namespace lemmm::service {
 namespace {
 
 using requests::rejection;
@@ -40,10 +40,9 @@ TEST(Encoder, StreamedResponseEqualsTheWholeOneInBoundedPieces) {
   std::ifstream in(test::bundledTrialPath());
   std::stringstream ss;
   ss << in.rdbuf();
-  const Request r = decodeRequest(m, Endpoint::MuscleState, ss.str());
-  WorkerPool pool(2, 64);
-  Service service(m, pool);
-  const ComputeResult c = service.compute(m, r);
+  Request r = decodeRequest(m, Endpoint::MuscleState, ss.str());
+  Engine engine(m, {}, {2, 64});
+  const ComputeResult c = engine.run(r);
   const std::string whole = encodeResponse(m, r, c);
   std::string joined;
   std::size_t pieces = 0, largest = 0;
@@ -64,4 +63,4 @@ TEST(Encoder, StreamedResponseEqualsTheWholeOneInBoundedPieces) {
 }
 
 }  // namespace
-}  // namespace lemmm::server
+}  // namespace lemmm::service

@@ -1,3 +1,4 @@
+#include "lemmm/errors.hpp"
 #include "lemmm/spline.hpp"
 
 #include <gtest/gtest.h>
@@ -56,7 +57,7 @@ TEST(NaturalCubicSpline, ContinuousAcrossKnots) {
 TEST(NaturalCubicSpline, RejectsUnsortedKnots) {
   const std::vector<double> x = {0.0, 2.0, 1.0};
   const std::vector<double> y = {0.0, 1.0, 2.0};
-  EXPECT_THROW(NaturalCubicSpline(x, y), std::invalid_argument);
+  EXPECT_THROW(NaturalCubicSpline(x, y), InternalError);
 }
 
 }  // namespace

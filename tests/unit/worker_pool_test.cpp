@@ -1,4 +1,4 @@
-#include "worker_pool.hpp"
+#include "lemmm/service/worker_pool.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <set>
 #include <thread>
 
-namespace lemmm::server {
+namespace lemmm::service {
 namespace {
 
 TEST(WorkerPool, ParallelForCoversEveryIndexExactlyOnce) {
@@ -85,4 +85,4 @@ TEST(WorkerPool, RejectsDegenerateSizes) {
 }
 
 }  // namespace
-}  // namespace lemmm::server
+}  // namespace lemmm::service

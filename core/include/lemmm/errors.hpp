@@ -13,12 +13,19 @@
 
 namespace lemmm {
 
+// what() says what broke, for people (a 500's detail); where() names the source file, line and condition,
+// for the log only: a response never carries a source path.
 class InternalError : public std::logic_error {
  public:
-  using std::logic_error::logic_error;
+  explicit InternalError(const std::string& why, std::string where = {}) : std::logic_error(why), where_(std::move(where)) {}
+  [[nodiscard]] const std::string& where() const noexcept { return where_; }
+
+ private:
+  std::string where_;
 };
 
-[[noreturn]] void failDemand(const char* condition, const char* why, const char* file, int line);
+// LEMMM_DEMAND's failure (errors.cpp): throws InternalError.
+[[noreturn]] void failDemand(const char* condition, const std::string& why, const char* file, int line);
 
 // Bad user input, with a JSON pointer to the offending field; what() reads "<pointer>: <message>".
 template <class Base>

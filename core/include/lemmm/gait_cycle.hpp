@@ -37,7 +37,7 @@ std::vector<double> gaitCyclePercent(const GaitEvents& events, const std::vector
 // The stance/swing split: whether each time lies in stance, from a cycle's heel strike to its toe-off.
 // Cycles are those of gaitCyclePercent (the first and last extended outwards); a cycle's toe-off is the one
 // inside it, and a cycle without one takes the mean toe-off percent of the cycles that have one. Empty
-// without toe-offs.
-std::vector<bool> stanceFrames(const GaitEvents& events, const std::vector<double>& time_s);
+// without toe-offs. `gait_percent` is gaitCyclePercent(events, time_s), computed once by the caller.
+std::vector<bool> stanceFrames(const GaitEvents& events, const std::vector<double>& time_s, const std::vector<double>& gait_percent);
 
 }  // namespace lemmm
