@@ -2469,7 +2469,7 @@ components:
                 type: string
 
     # ------------------------------------------------------------------ errors
-    # BEGIN problem catalogue: generated from server/src/problems.cpp by tests/unit/problem_catalogue_test.cpp (LEMMM_UPDATE_CATALOGUE=1); do not edit
+    # BEGIN problem catalogue: generated from service/src/problems.cpp by tests/unit/service/problems_test.cpp (LEMMM_UPDATE_CATALOGUE=1); do not edit
     ProblemType:
       description: |
         The `type` of a problem document: one URI per kind of problem (RFC 9457 section 3.1.1; a `tag:` URI,

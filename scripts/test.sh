@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test: unit tests and the live API contract tests
-# (Release), then the web app's browser tests (Release server, Debian's Chromium) and the check that the
-# committed web bundle is the build of web/src; the same unit and contract tests under AddressSanitizer +
+# (Release), then a build without the server (the command line and its tests, no cpp-httplib), the web
+# app's browser tests (Release server, Debian's Chromium) and the check that the committed web bundle is
+# the build of web/src; the same unit and contract tests under AddressSanitizer +
 # UndefinedBehaviorSanitizer; the concurrency tests under ThreadSanitizer; each libFuzzer target for
 # LEMMM_FUZZ_SECONDS (default 30) under ASan + UBSan; then the container image (scripts/container-test.sh),
 # the deployment files (scripts/validate-deploy.sh) and three replicas behind nginx under faults
@@ -20,6 +21,12 @@ stage "Release build and all tests (unit + contract)"
 cmake --preset release -DLEMMM_BUILD_TESTS=ON -DLEMMM_BUILD_BENCH=ON -DLEMMM_BUILD_SERVER=ON
 cmake --build --preset release -j "$jobs"
 ctest --preset release -j "$jobs" -LE browser
+
+stage "Without the server: -DLEMMM_BUILD_SERVER=OFF builds the command line and runs its tests (no cpp-httplib)"
+cmake --preset no-server
+if grep -q '^HTTPLIB' build/no-server/CMakeCache.txt; then echo "the no-server build looked for cpp-httplib" >&2; exit 1; fi
+cmake --build --preset no-server -j "$jobs"
+build/no-server/tests/cli/cli_tests --gtest_brief=1
 
 stage "Web app: browser tests (headless Chromium) and the committed bundle"
 ctest --preset release -L browser

@@ -347,7 +347,7 @@ std::string helpText() {
   return s;
 }
 
-// The same build facts as lemmm-server --version (server/src/provenance.cpp).
+// The same build facts as lemmm-server --version (service/src/provenance.cpp).
 std::string versionText() { return service::versionText("lemmm") + "\n"; }
 
 }  // namespace lemmm::cli

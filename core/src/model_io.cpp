@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "lemmm/model_io.hpp"
+#include "lemmm/units.hpp"
 
 #ifndef LEMMM_DATA_DIR
 #define LEMMM_DATA_DIR "data"
@@ -16,7 +17,6 @@ namespace lemmm {
 namespace {
 
 using nlohmann::json;
-constexpr double kPi = 3.14159265358979323846;
 
 std::string child(const std::string& ptr, std::string_view key) { return ptr + "/" + std::string(key); }
 std::string child(const std::string& ptr, std::size_t i) { return ptr + "/" + std::to_string(i); }
@@ -180,7 +180,7 @@ Muscle parseMuscle(const json& j, const std::string& p, int expectedNumber) {
   const double alpha_deg = numberField(j, p, "pennation_angle_deg");
   if (!(alpha_deg >= 0.0 && alpha_deg < 90.0))
     throw ModelError(child(p, "pennation_angle_deg"), "must be in [0, 90) degrees");
-  mu.params.pennation_angle_rad = alpha_deg * kPi / 180.0;
+  mu.params.pennation_angle_rad = degToRad(alpha_deg);
 
   const std::string pp = child(p, "path");
   const json& path = need(j, p, "path");

@@ -135,16 +135,16 @@ void computeMusculotendon(const Model& m, const MuscleParameters& p, double lmt_
       e = evalEquilibrium(m, n, x);
       ++it;
       int slow = 0;
-      while (std::abs(e.g) > 1e-13 && it < 200) {
+      while (std::abs(e.g) > kEquilibriumNewtonTolerance && it < kEquilibriumMaxIterations) {
         if (e.g > 0.0) hi_l = x; else lo_l = x;
-        if (hi_l - lo_l <= 4e-16 * hi_l) break;
+        if (hi_l - lo_l <= kEquilibriumBracketRelative * hi_l) break;
         double next = x - e.g / e.dg;
         if (slow >= 2 || !(next > lo_l && next < hi_l)) { next = 0.5 * (lo_l + hi_l); slow = 0; }
         const double prev = std::abs(e.g);
         x = next;
         e = evalEquilibrium(m, n, x);
         ++it;
-        slow = std::abs(e.g) > 0.5 * prev ? slow + 1 : 0;
+        slow = std::abs(e.g) > kEquilibriumSlowRatio * prev ? slow + 1 : 0;
       }
     }
     out.iterations = it;

@@ -3,9 +3,9 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 
+#include "lemmm/units.hpp"
 #include "text.hpp"
 
 namespace lemmm::formats {
@@ -125,7 +125,7 @@ AssembledTrial assembleTrial(const StorageTable& kinematics, const StorageTable*
                       "hip_flexion, ...) or a torque (<coordinate>_moment)");
   const std::vector<std::size_t> partner =
       kinetics && (tau.side_named[0] || tau.side_named[1]) ? pairRows(kinematics, *kinetics) : std::vector<std::size_t>{};
-  const double scale = kinematics.in_degrees ? std::numbers::pi / 180.0 : 1.0;
+  const double scale = kinematics.in_degrees ? kRadPerDeg : 1.0;
   out.time_s.resize(kinematics.rows);
   for (std::size_t r = 0; r < kinematics.rows; ++r) out.time_s[r] = kinematics.time(r);
   for (Side s : {Side::Right, Side::Left}) {

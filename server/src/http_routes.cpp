@@ -111,31 +111,44 @@ void serveCompute(HttpContext& ctx, Endpoint ep, const httplib::Request& http, B
   }
 }
 
+// The one order in which a POST is admitted: its deadline; authorization (an unauthorized body is read to
+// its end and dropped, never kept); the body, read under the size limit and the in-flight budget; its
+// completeness; the number of parts (multipart, with `parts`); the content type (`media_ok`, else a 415
+// saying `media_refusal`). Answers `res` and returns false when the request is refused.
+bool admitPost(HttpContext& ctx, const httplib::Request& req, const httplib::ContentReader& reader, BodyBudget& budget, BodyRead& b,
+               std::vector<RequestPart>* parts, bool media_ok, const std::string& media_refusal, httplib::Response& res) {
+  RequestScope& tl = requestScope();
+  const ServerConfig& cfg = ctx.cfg;
+  const Clock::time_point deadline = tl.start + ctx.request_timeout;
+  if (!isAuthorized(ctx, req)) {
+    b = readBody(req, reader, cfg.max_body_bytes, deadline, nullptr, parts);
+    tl.close = !b.complete || b.too_large;
+    refuseUnauthorized(res, req.has_header("Authorization"));
+    return false;
+  }
+  b = readBody(req, reader, cfg.max_body_bytes, deadline, &budget, parts);
+  if (refuseUnreadBody(ctx, b, res)) return false;
+  if (b.too_many_parts) {
+    sendProblem(res, makeProblem(ProblemKind::TooManyParts, "a request takes at most " + std::to_string(kMaxRequestParts) + " parts"));
+    return false;
+  }
+  if (!media_ok) {
+    sendProblem(res, ProblemKind::UnsupportedMediaType, media_refusal);
+    return false;
+  }
+  return true;
+}
+
 httplib::Server::HandlerWithContentReader computeHandler(HttpContext& ctx, Endpoint ep) {
   return [&ctx, ep](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader) {
-    RequestScope& tl = requestScope();
-    const ServerConfig& cfg = ctx.cfg;
-    const Clock::time_point deadline = tl.start + ctx.request_timeout;
+    BodyBudget budget(ctx.metrics.bodyBytesInFlight(), ctx.cfg.max_inflight_body_bytes);
+    BodyRead b;
     std::vector<RequestPart> parts;
-    if (!isAuthorized(ctx, req)) {
-      const BodyRead b = readBody(req, reader, cfg.max_body_bytes, deadline, nullptr, &parts);
-      tl.close = !b.complete || b.too_large;
-      refuseUnauthorized(res, req.has_header("Authorization"));
-    } else {
-      BodyBudget budget(ctx.metrics.bodyBytesInFlight(), cfg.max_inflight_body_bytes);
-      BodyRead b = readBody(req, reader, cfg.max_body_bytes, deadline, &budget, &parts);
-      if (refuseUnreadBody(ctx, b, res)) {
-        // answered
-      } else if (b.too_many_parts) {
-        sendProblem(res, makeProblem(ProblemKind::TooManyParts, "a request takes at most " + std::to_string(kMaxRequestParts) + " parts"));
-      } else if (!req.is_multipart_form_data() && !isJsonContentType(req.get_header_value("Content-Type"))) {
-        sendProblem(res, ProblemKind::UnsupportedMediaType,
-                    "POST " + std::string(endpointPath(ep)) + " takes a JSON trial (Content-Type: application/json) or OpenSim files "
-                    "(multipart/form-data); got \"" + req.get_header_value("Content-Type") + "\"");
-      } else {
-        serveCompute(ctx, ep, req, b, parts, deadline, res);
-      }
-    }
+    const bool media_ok = req.is_multipart_form_data() || isJsonContentType(req.get_header_value("Content-Type"));
+    if (admitPost(ctx, req, reader, budget, b, &parts, media_ok,
+                  "POST " + std::string(endpointPath(ep)) + " takes a JSON trial (Content-Type: application/json) or OpenSim files "
+                  "(multipart/form-data); got \"" + req.get_header_value("Content-Type") + "\"", res))
+      serveCompute(ctx, ep, req, b, parts, requestScope().start + ctx.request_timeout, res);
     finishResponse(ctx, res);
   };
 }
@@ -144,18 +157,10 @@ httplib::Server::HandlerWithContentReader computeHandler(HttpContext& ctx, Endpo
 // the server's own.
 httplib::Server::HandlerWithContentReader modelHandler(HttpContext& ctx) {
   return [&ctx](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader) {
-    RequestScope& tl = requestScope();
-    const Clock::time_point deadline = tl.start + ctx.request_timeout;
     BodyBudget budget(ctx.metrics.bodyBytesInFlight(), ctx.cfg.max_inflight_body_bytes);
-    BodyRead b = readBody(req, reader, ctx.cfg.max_body_bytes, deadline, &budget);
-    if (!isAuthorized(ctx, req)) {
-      tl.close = !b.complete || b.too_large;
-      refuseUnauthorized(res, req.has_header("Authorization"));
-    } else if (refuseUnreadBody(ctx, b, res)) {
-      // answered
-    } else if (!isJsonContentType(req.get_header_value("Content-Type"))) {
-      sendProblem(res, ProblemKind::UnsupportedMediaType, "POST /model takes a JSON body {\"subject\": {...}, \"side\": \"r\"}");
-    } else {
+    BodyRead b;
+    if (admitPost(ctx, req, reader, budget, b, nullptr, isJsonContentType(req.get_header_value("Content-Type")),
+                  "POST /model takes a JSON body {\"subject\": {...}, \"side\": \"r\"}", res)) {
       try {
         const ModelQuery q = decodeModelQuery(b.body);
         const std::shared_ptr<const Model> m = ctx.engine.models().get(q.subject, q.side);

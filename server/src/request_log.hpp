@@ -17,7 +17,8 @@ bool acceptableRequestId(std::string_view id) noexcept;
 std::string newRequestId();
 
 // One log line: {"ts": ISO 8601 UTC with ms, "level": ..., "msg": ..., fields...}. `fields` values are
-// raw JSON (use jsonString of json_writer.hpp for text). Written whole to stderr under a lock, so lines never interleave.
+// raw JSON (use jsonString of json_writer.hpp for text). Written whole to stderr under a lock, so lines
+// never interleave.
 void logJson(std::string_view level, std::string_view msg, const std::vector<std::pair<std::string, std::string>>& fields);
 
 }  // namespace lemmm::server

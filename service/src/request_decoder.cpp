@@ -6,15 +6,15 @@
 #include <limits>
 #include <set>
 
-#include "request_json.hpp"
 #include "lemmm/service/trial_checks.hpp"
+#include "lemmm/units.hpp"
+#include "request_json.hpp"
 
 namespace lemmm::service {
 namespace {
 
 using namespace decoding;
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A series key: a coordinate id, unsuffixed (the right leg) or with OpenSim's _r/_l suffix.
 struct SeriesKey {
@@ -49,16 +49,11 @@ class Decoder {
     readBlock("torques", kNumTorqueCoords, 1.0, &Trial::torques_Nm, "torque coordinate", draft_.torque_given);
     sides();
     checkTrial(model_, draft_, JsonSeriesNames{draft_.suffixed}, err_);
-    decodeOutputs(doc_, r_, err_);
-    if (const auto o = doc_.find("options"); o != doc_.end()) decodeOptions(*o, r_, err_);
+    decodeRequestKeys(doc_, r_, draft_, err_);
     checkSolverAllowed(r_, limits_, err_);
-    if (const auto e = doc_.find("events"); e != doc_.end()) decodeEvents(*e, draft_, err_);
-    if (const auto s = doc_.find("subject"); s != doc_.end()) decodeSubject(*s, r_, err_);
     if (r_.endpoint == Endpoint::Forces) torquesPresent();
     if (err_.any()) err_.raise();
-    for (Side s : kSides)
-      if (draft_.present[index(s)]) r_.sides.push_back(SideRequest{s, std::move(draft_.trials[index(s)]), std::move(draft_.events[index(s)]), nullptr});
-    r_.suffixed = draft_.suffixed;
+    moveSides(draft_, r_);
     return std::move(r_);
   }
 
@@ -115,7 +110,7 @@ class Decoder {
       if (it.key() != "angle") { err_.add(ItemCode::UnknownKey, ptr, "unknown key; units has only \"angle\" (torques are N m, time s)"); continue; }
       const std::string a = it.value().is_string() ? it.value().get<std::string>() : "";
       if (a == "rad") angleScale_ = 1.0;
-      else if (a == "deg") { angleScale_ = kPi / 180.0; draft_.degrees = true; }
+      else if (a == "deg") { angleScale_ = kRadPerDeg; draft_.degrees = true; }
       else err_.add(it.value().is_string() ? ItemCode::InvalidValue : ItemCode::WrongType, ptr, "must be \"rad\" or \"deg\"");
     }
   }

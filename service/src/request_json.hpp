@@ -1,9 +1,10 @@
 #pragma once
-// Private to the request decoder, the only files of the server that include nlohmann-json:
+// Private to the request decoder, the only files of the service that include nlohmann-json:
 //   json_document.cpp    the body's one parse under limits (depth, values, duplicate keys, numbers beyond
 //                        double range), refusals pointing at the offending place;
 //   request_decoder.cpp  the trial (time, coordinates, speeds, torques) into a Request;
-//   request_options.cpp  outputs and options.
+//   request_options.cpp  outputs, options, events and subject;
+//   request_multipart.cpp a request of parts (files), and the options alone (decodeOptions).
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -33,6 +34,11 @@ json parseDocument(std::string_view body, const RequestLimits& limits);
 // request_options.cpp: /outputs (defaults by endpoint) and /options into r, /events into the draft's sides.
 void decodeOutputs(const json& doc, Request& r, Errors& err);
 void decodeOptions(const json& options, Request& r, Errors& err);
+// The keys a JSON body and an options part share, in this order (the order of their problems): outputs
+// (defaults by endpoint when `doc` is not an object), options, events (into the draft's sides), subject.
+void decodeRequestKeys(const json& doc, Request& r, TrialDraft& draft, Errors& err);
+// The draft's present sides (right first) into r.sides, with their events, and whether names were suffixed.
+void moveSides(TrialDraft& draft, Request& r);
 // A /forces request for a solver that `limits` refuse: a problem at /options/solver.
 void checkSolverAllowed(const Request& r, const RequestLimits& limits, Errors& err);
 void decodeEvents(const json& events, TrialDraft& draft, Errors& err);

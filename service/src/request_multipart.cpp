@@ -118,21 +118,6 @@ json parseOptionsPart(const RequestPart& part, const RequestLimits& limits, Erro
   return doc;
 }
 
-void decodeEventsOf(const json& doc, TrialDraft& draft, Errors& err) {
-  if (!doc.is_object()) return;
-  if (const auto e = doc.find("events"); e != doc.end()) decodeEvents(*e, draft, err);
-}
-
-// Outputs, options, events (into the draft) and subject of a parsed options part (or the defaults when
-// null) into r, in that order (the order of the problems).
-void decodeSettings(const json& doc, Request& r, TrialDraft& draft, Errors& err) {
-  decodeOutputs(doc.is_object() ? doc : json::object(), r, err);
-  if (!doc.is_object()) return;
-  if (const auto o = doc.find("options"); o != doc.end()) decodeOptions(*o, r, err);
-  decodeEventsOf(doc, draft, err);
-  if (const auto s = doc.find("subject"); s != doc.end()) decodeSubject(*s, r, err);
-}
-
 const RequestPart* findPart(const std::vector<RequestPart>& parts, std::string_view name) {
   const auto it = std::find_if(parts.begin(), parts.end(), [&](const RequestPart& p) { return p.name == name; });
   return it == parts.end() ? nullptr : &*it;
@@ -164,7 +149,7 @@ DecodedOptions decodeOptions(Endpoint endpoint, const std::vector<RequestPart>& 
   if (impl->doc.is_object())
     if (const auto e = impl->doc.find("events"); e != impl->doc.end() && e->is_object())
       for (auto it = e->begin(); it != e->end(); ++it) both.suffixed = both.suffixed || splitSideSuffix(it.key()).side.has_value();
-  decodeSettings(impl->doc, impl->settings, both, err);
+  decodeRequestKeys(impl->doc, impl->settings, both, err);
   checkSolverAllowed(impl->settings, limits, err);
   if (const RequestPart* s = findPart(parts, "subject")) decodeSubjectText(s->content, "/subject", impl->settings, err);
   if (err.any()) err.raise();
@@ -215,11 +200,11 @@ Request decodeParts(const Model& model, Endpoint endpoint, const std::vector<Req
     r.options = pre->impl_->settings.options;
     r.options_given = pre->impl_->settings.options_given;
     r.subject = pre->impl_->settings.subject;
-    decodeEventsOf(pre->impl_->doc, draft, err);
+    if (const auto e = pre->impl_->doc.find("events"); pre->impl_->doc.is_object() && e != pre->impl_->doc.end()) decodeEvents(*e, draft, err);
   } else {
     const RequestPart* o = part("options");
     const json doc = o ? parseOptionsPart(*o, limits, err) : json();
-    decodeSettings(doc, r, draft, err);
+    decodeRequestKeys(doc, r, draft, err);
     checkSolverAllowed(r, limits, err);
     if (const RequestPart* s = part("subject")) decodeSubjectText(s->content, "/subject", r, err);
   }
@@ -230,9 +215,7 @@ Request decodeParts(const Model& model, Endpoint endpoint, const std::vector<Req
     if (!any) err.add(ItemCode::Missing, "/kinetics", "has no <coordinate>_moment column of the model's six torque coordinates");
   }
   if (err.any()) err.raise();
-  for (Side s : kSides)
-    if (draft.present[index(s)]) r.sides.push_back(SideRequest{s, std::move(draft.trials[index(s)]), std::move(draft.events[index(s)]), nullptr});
-  r.suffixed = draft.suffixed;
+  moveSides(draft, r);
   return r;
 }
 

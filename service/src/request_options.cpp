@@ -144,6 +144,20 @@ void decodeOptions(const json& o, Request& r_, Errors& err_) {
 
 void decodeOutputs(const json& doc, Request& r, Errors& err) { outputs(doc, r, err); }
 
+void decodeRequestKeys(const json& doc, Request& r, TrialDraft& draft, Errors& err) {
+  decodeOutputs(doc.is_object() ? doc : json::object(), r, err);
+  if (!doc.is_object()) return;
+  if (const auto o = doc.find("options"); o != doc.end()) decodeOptions(*o, r, err);
+  if (const auto e = doc.find("events"); e != doc.end()) decodeEvents(*e, draft, err);
+  if (const auto s = doc.find("subject"); s != doc.end()) decodeSubject(*s, r, err);
+}
+
+void moveSides(TrialDraft& draft, Request& r) {
+  for (Side s : kSides)
+    if (draft.present[index(s)]) r.sides.push_back(SideRequest{s, std::move(draft.trials[index(s)]), std::move(draft.events[index(s)]), nullptr});
+  r.suffixed = draft.suffixed;
+}
+
 void checkSolverAllowed(const Request& r, const RequestLimits& limits, Errors& err) {
   if (r.endpoint == Endpoint::Forces && r.options.solver == SolverKind::Ipopt && !limits.allow_ipopt)
     err.add(ItemCode::SolverNotAllowed, "/options/solver",

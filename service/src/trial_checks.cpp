@@ -1,12 +1,14 @@
 #include "lemmm/service/trial_checks.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
+
+#include "lemmm/units.hpp"
 
 namespace lemmm::service {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Physical plausibility limits (docs/api.md): far beyond human motion, they keep every computed quantity
 // finite.
 constexpr double kMaxSpeed_rad_s = 1000.0;  // 57 000 deg/s
@@ -62,7 +64,7 @@ void checkRanges(const Model& model, const TrialDraft& d, Side side, const Serie
     const auto& info = model.coordinates[c];
     for (std::size_t i = 0; i < d.frames; ++i) {
       const std::string ptr = names(SeriesBlock::Coordinates, c, side) + "/" + std::to_string(i);
-      if (film && !(std::abs(q[i]) < 0.5 * kPi)) {
+      if (film && !(std::abs(q[i]) < 0.5 * std::numbers::pi)) {
         problems.add(ItemCode::OutOfRange, ptr, "a film-plane angle must lie strictly between -90 and 90 degrees");
         continue;
       }
@@ -71,7 +73,7 @@ void checkRanges(const Model& model, const TrialDraft& d, Side side, const Serie
         std::ostringstream m;
         m << "outside the model's range of " << info.id << ": " << v << " rad";
         if (d.degrees || film)
-          m << " (given " << (d.degrees ? q[i] * 180.0 / kPi : q[i]) << (d.degrees ? " deg" : " rad") << (film ? ", film-plane" : "") << ")";
+          m << " (given " << (d.degrees ? radToDeg(q[i]) : q[i]) << (d.degrees ? " deg" : " rad") << (film ? ", film-plane" : "") << ")";
         m << " is not in [" << info.min_rad << ", " << info.max_rad << "] rad";
         problems.add(ItemCode::OutOfRange, ptr, m.str());
       }

@@ -7,6 +7,10 @@
 namespace lemmm::service {
 namespace {
 
+// A frame's reserve torque above this (N m) counts as used in the reserves warning: smaller is the
+// solver's tolerance, not torque the muscles could not give.
+constexpr double kReserveWarning_Nm = 1e-3;
+
 void speedWarnings(const ComputeResult& res, std::vector<Warning>& out) {
   std::size_t count = 0;
   for (const SideResult& side : res.sides)
@@ -63,7 +67,7 @@ void frameWarnings(const Request& req, const ComputeResult& res, const SideResul
     else if (fs.status != FrameStatus::Optimal) other.push_back(i);
     if (req.options.reserves.enabled)
       for (int r = 0; r < side.rows; ++r)
-        if (std::abs(fs.reserve_torque_Nm[r]) > 1e-3) {
+        if (std::abs(fs.reserve_torque_Nm[r]) > kReserveWarning_Nm) {
           reserved.push_back(i);
           break;
         }

@@ -746,7 +746,9 @@ describe('hardening: refused bodies, pointers and limits (each was a server bug)
 
   test('POST /forces: a huge options.reserves.optimal_torque_Nm does not give null results', () => known(async () => {
     const res = await post('/forces', { time: [0], torques: { knee_angle: [5] }, outputs: ['force'], options: { reserves: { optimal_torque_Nm: 1e300 } } });
-    assert.ok(res.status === 422 || nonFinite(res.body).length === 0, `null at ${nonFinite(res.body ?? {}).slice(0, 5)}`);
+    // A 422 (the bound refuses it) or a 200 whose numbers are all finite; a 5xx is the regression.
+    assert.ok(res.status === 422 || res.status === 200, `status ${res.status}: ${JSON.stringify(res.body).slice(0, 300)}`);
+    if (res.status === 200) assert.deepEqual(nonFinite(res.body).slice(0, 5), []);
   }));
 
   test('POST /geometry: a body that is not JSON is a 400 even when a number in it overflows first', () => known(async () => {

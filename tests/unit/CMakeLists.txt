@@ -11,6 +11,7 @@ endfunction()
 lemmm_test(core_tests LABEL unit
   SOURCES spline_test.cpp model_test.cpp model_transforms_test.cpp kinematics_test.cpp geometry_test.cpp
           muscle_state_test.cpp trial_test.cpp trial_alignment_test.cpp optimization_test.cpp pipeline_test.cpp
+          gait_cycle_test.cpp emg_timing_test.cpp
   LIBS lemmm_core)
 # One file per solver (core/src/optimization/), on tiny problems with known optima; they reach the solvers'
 # internal header.
@@ -22,16 +23,19 @@ lemmm_test(solver_tests LABEL unit
 target_include_directories(solver_tests PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
 # service/: one test file per source file (tests/unit/service/).
 lemmm_test(service_tests LABEL unit
-  SOURCES request_decoder_test.cpp response_writer_test.cpp service_test.cpp problem_catalogue_test.cpp
-          provenance_test.cpp model_cache_test.cpp
+  SOURCES service/request_decoder_test.cpp service/request_multipart_test.cpp service/request_limits_test.cpp
+          service/response_writer_test.cpp service/engine_test.cpp service/problems_test.cpp service/provenance_test.cpp
+          service/model_cache_test.cpp service/warnings_test.cpp service/trial_checks_test.cpp
   LIBS lemmm_service)
 target_compile_definitions(service_tests PRIVATE LEMMM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-lemmm_test(concurrency_tests LABEL concurrency SOURCES concurrency_test.cpp worker_pool_test.cpp LIBS lemmm_service)
+lemmm_test(concurrency_tests LABEL concurrency SOURCES service/concurrency_test.cpp service/worker_pool_test.cpp LIBS lemmm_service)
 lemmm_test(validation_tests LABEL unit SOURCES validation_test.cpp LIBS lemmm_core)
 # server/: HTTP, flags, metrics, the CPU quota (tests/unit/server/).
 if(LEMMM_BUILD_SERVER)
-  lemmm_test(http_tests LABEL unit SOURCES http_server_test.cpp observability_test.cpp cpu_quota_test.cpp server_flags_test.cpp
-             LIBS lemmm_http)
+  lemmm_test(http_tests LABEL unit
+    SOURCES server/http_server_test.cpp server/metrics_test.cpp server/cpu_quota_test.cpp server/server_flags_test.cpp
+            server/negotiate_test.cpp server/routes_test.cpp
+    LIBS lemmm_http)
   target_compile_definitions(http_tests PRIVATE LEMMM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 # Allocation counting replaces global operator new: its own binary, and not under sanitizers (they own
@@ -48,6 +52,6 @@ endif()
 # lemmm_formats (formats/): one test file per source file, on the fixtures of tests/data/ (opensim/, thesis/).
 lemmm_test(formats_tests LABEL unit
   SOURCES formats/storage_reader_test.cpp formats/storage_writer_test.cpp formats/trial_assembly_test.cpp
-          formats/thesis_input_test.cpp formats/thesis_output_test.cpp
+          formats/thesis_input_test.cpp formats/thesis_output_test.cpp formats/scale_set_test.cpp
   LIBS lemmm_formats)
 target_compile_definitions(formats_tests PRIVATE LEMMM_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")

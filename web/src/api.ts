@@ -22,24 +22,10 @@ export type Side = 'r' | 'l';
 /** Gait events (s) by key: `heel_strike`, `toe_off`, or for two legs the same with `_r`/`_l` (EventKey). */
 export type EventKey = 'heel_strike' | 'toe_off' | 'heel_strike_r' | 'toe_off_r' | 'heel_strike_l' | 'toe_off_l';
 export type GaitEvents = Record<string, number[]>;
-export interface EmgPhase {
-  id: string;
-  name: string;
-  start_percent: number;
-  end_percent: number;
-  frames: number;
-}
-export interface EmgMuscle {
-  on_intervals_percent: [number, number][];
-  phases: Record<string, { predicted: boolean; emg: boolean; agree: boolean }>;
-  concordance_percent: number;
-}
-export interface EmgTiming {
-  threshold: number;
-  phases: EmgPhase[];
-  muscles: Record<string, EmgMuscle>;
-  concordance_percent: number;
-}
+/** The predicted timing against normative EMG (the spec's EmgTiming, with its phases and muscles). */
+export type EmgTiming = S['EmgTiming'];
+export type EmgPhase = EmgTiming['phases'][number];
+export type EmgMuscle = EmgTiming['muscles'][string];
 type PerSide<T> = T | Partial<Record<Side, T>>;
 /** A response of POST /forces: today's contract plus the coming, optional parts. */
 export type ForcesResponse = Omit<S['ForcesResponse'], 'frames'> & {

@@ -37,6 +37,15 @@ struct MuscleState {
 };
 
 inline constexpr double kEquilibriumTolerance = 1e-9;  // normalized force (units of F_o^M)
+// The equilibrium solver's safeguarded Newton (muscle_state.cpp): it iterates until the residual is below
+// kEquilibriumNewtonTolerance (far below kEquilibriumTolerance, so that converged states agree to it), at
+// most kEquilibriumMaxIterations evaluations, and stops when the bracket is a few ulps wide
+// (kEquilibriumBracketRelative of the fiber length); a Newton step that fails twice to cut the residual by
+// kEquilibriumSlowRatio gives way to bisection.
+inline constexpr double kEquilibriumNewtonTolerance = 1e-13;
+inline constexpr int kEquilibriumMaxIterations = 200;
+inline constexpr double kEquilibriumBracketRelative = 4e-16;
+inline constexpr double kEquilibriumSlowRatio = 0.5;
 
 // Stage 2 of a frame: the state of every muscle (data.states) from its geometry (data.geometry, filled by
 // computeGeometry). No allocation.

@@ -2,7 +2,7 @@
 // Problem details (RFC 9457): the one table from problem kind to HTTP status, type URI, title and cause,
 // and the one table of the codes of errors[] items. Every refusal of the server names its kind and every
 // item its code; statuses, types, titles and the catalogue in api/openapi.yaml and docs/api.md all come
-// from these tables (tests/unit/problem_catalogue_test.cpp renders them and checks both documents).
+// from these tables (tests/unit/service/problems_test.cpp renders them and checks both documents).
 #include <cstdint>
 #include <span>
 #include <stdexcept>

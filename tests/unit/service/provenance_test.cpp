@@ -1,4 +1,4 @@
-// Provenance (server/src/provenance.cpp): the SHA-256 that tells model files apart, the meta block of a
+// Provenance (service/src/provenance.cpp): the SHA-256 that tells model files apart, the meta block of a
 // response after defaults, its Storage header lines (which read back through lemmm's own reader) and
 // its ASCII-only header form.
 #include "lemmm/service/provenance.hpp"

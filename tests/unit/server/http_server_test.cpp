@@ -16,6 +16,8 @@
 #include <thread>
 
 #include "http_server.hpp"
+#include "lemmm/service/engine.hpp"
+#include "lemmm/service/request_decoder.hpp"
 #include "test_support.hpp"
 // After Eigen (test_support.hpp): httplib.h brings <resolv.h>, whose `_res` macro breaks Eigen's headers.
 #include <httplib.h>
@@ -51,8 +53,7 @@ class LoopbackServer : public ::testing::Test {
     cfg_.threads = 2;
     cfg_.log_requests = false;
     cfg_.shutdown_delay_s = 0;  // SIGTERM drains at once (the delay has its own contract test)
-    static const LoadedModel model = loadModelFile(defaultModelPath());
-    server_ = std::thread([this] { rc_ = runServer(cfg_, model, "openapi: 3.1.0\n"); });
+    server_ = std::thread([this] { rc_ = runServer(cfg_, loaded(), "openapi: 3.1.0\n"); });
     httplib::Client c = client();
     for (int i = 0; i < 200; ++i) {
       if (const auto r = c.Get("/healthz"); r && r->status == 200) return;
@@ -72,6 +73,11 @@ class LoopbackServer : public ::testing::Test {
     c.set_read_timeout(30, 0);
     return c;
   }
+  // The model file as both mains load it (read and hashed once).
+  static const LoadedModel& loaded() {
+    static const LoadedModel model = loadModelFile(defaultModelPath());
+    return model;
+  }
   static std::string bundledBody() {
     std::ifstream in(test::bundledTrialPath());
     std::stringstream ss;
@@ -82,6 +88,25 @@ class LoopbackServer : public ::testing::Test {
   std::thread server_;
   int rc_ = -1;
 };
+
+// The Engine is the server minus HTTP: the same request through either gives the same bytes (JSON and a
+// table), provenance included.
+TEST_F(LoopbackServer, AnswersWhatTheEngineWritesByteForByte) {
+  Engine engine(*loaded().model, loaded().provenance, {1, 64});
+  httplib::Client c = client();
+  const Model& m = *loaded().model;
+  for (Endpoint e : {Endpoint::Geometry, Endpoint::MuscleState, Endpoint::Forces}) {
+    const auto http = c.Post(std::string(endpointPath(e)), bundledBody(), "application/json");
+    ASSERT_TRUE(http);
+    ASSERT_EQ(http->status, 200);
+    const Computed computed = engine.compute(decodeRequest(m, e, bundledBody()), {});
+    EXPECT_EQ(http->body, engine.document(computed)) << endpointPath(e);
+  }
+  const auto csv = c.Post("/forces?format=csv&quantity=activation", bundledBody(), "application/json");
+  ASSERT_TRUE(csv);
+  const DocumentChoice table{ResponseFormat::Csv, TableChoice{Quantity::Activation, 0}};
+  EXPECT_EQ(csv->body, engine.document(engine.compute(decodeRequest(m, Endpoint::Forces, bundledBody()), table)));
+}
 
 TEST_F(LoopbackServer, ServesTheRouteTable) {
   httplib::Client c = client();

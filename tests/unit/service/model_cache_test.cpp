@@ -1,4 +1,4 @@
-// ModelCache (server/src/model_cache.cpp): a subject seen before is never rebuilt (issue 13), each leg takes
+// ModelCache (service/src/model_cache.cpp): a subject seen before is never rebuilt (issue 13), each leg takes
 // its own side's factors, and the least recently used model goes when the cache is full.
 #include "lemmm/service/model_cache.hpp"
 

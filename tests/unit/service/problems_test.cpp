@@ -1,5 +1,5 @@
 // The catalogue of problems (types, statuses, titles, causes) and of errors[] codes has one source, the
-// tables of server/src/problems.cpp. api/openapi.yaml and docs/api.md each hold a copy between BEGIN and
+// tables of service/src/problems.cpp. api/openapi.yaml and docs/api.md each hold a copy between BEGIN and
 // END markers; this test renders the tables and fails when a copy differs (printing what it should be).
 // Run it with LEMMM_UPDATE_CATALOGUE=1 to rewrite the copies: the generator is this test.
 #include <gtest/gtest.h>
@@ -89,7 +89,7 @@ void checkRegion(const std::string& path, const std::string& begin, const std::s
     return;
   }
   ADD_FAILURE() << path << ": the catalogue between \"" << begin << "\" and \"" << end
-                << "\" differs from server/src/problems.cpp; rerun with LEMMM_UPDATE_CATALOGUE=1 to regenerate it. It should read:\n"
+                << "\" differs from service/src/problems.cpp; rerun with LEMMM_UPDATE_CATALOGUE=1 to regenerate it. It should read:\n"
                 << expected;
 }
 
