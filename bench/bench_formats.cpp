@@ -21,20 +21,19 @@ constexpr std::size_t kRows = 10000;
 std::vector<std::string> ikColumns() {
   std::vector<std::string> c = {"time", "pelvis_tilt", "pelvis_list", "pelvis_rotation", "pelvis_tx", "pelvis_ty", "pelvis_tz"};
   for (const char* side : {"_r", "_l"})
-    for (const char* q : {"hip_flexion", "hip_adduction", "hip_rotation", "knee_angle", "knee_angle_beta", "ankle_angle",
-                          "subtalar_angle", "mtp_angle"})
+    for (const char* q :
+         {"hip_flexion", "hip_adduction", "hip_rotation", "knee_angle", "knee_angle_beta", "ankle_angle", "subtalar_angle", "mtp_angle"})
       c.push_back(std::string(q) + side);
   for (const char* q : {"lumbar_extension", "lumbar_bending", "lumbar_rotation"}) c.emplace_back(q);
   for (const char* side : {"_r", "_l"})
-    for (const char* q : {"arm_flex", "arm_add", "arm_rot", "elbow_flex", "pro_sup", "wrist_flex", "wrist_dev"})
-      c.push_back(std::string(q) + side);
+    for (const char* q : {"arm_flex", "arm_add", "arm_rot", "elbow_flex", "pro_sup", "wrist_flex", "wrist_dev"}) c.push_back(std::string(q) + side);
   return c;  // 40
 }
 
 // A Storage file of kRows rows: column 0 the time (+ noise), the others smooth waves, printed with fmt.
 std::string storageText(const char* title, bool degrees, const std::vector<std::string>& columns, const char* fmt, double noise) {
-  std::string s = std::string(title) + "\nversion=1\nnRows=" + std::to_string(kRows) + "\nnColumns=" +
-                  std::to_string(columns.size()) + "\ninDegrees=" + (degrees ? "yes" : "no") + "\nendheader\n";
+  std::string s = std::string(title) + "\nversion=1\nnRows=" + std::to_string(kRows) + "\nnColumns=" + std::to_string(columns.size()) +
+                  "\ninDegrees=" + (degrees ? "yes" : "no") + "\nendheader\n";
   for (std::size_t c = 0; c < columns.size(); ++c) s += (c ? "\t" : "") + columns[c];
   s += '\n';
   char buf[64];

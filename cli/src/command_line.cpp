@@ -107,18 +107,20 @@ auto times(std::string pointer) {
 
 std::vector<FlagGroup> flagGroups() {
   std::vector<FlagGroup> g;
-  g.push_back({"Trials (one trial by its files, or TRIAL... for a batch)", {
-      {"kinematics", 0, "FILE", "OpenSim IK .mot (or any Storage file of coordinates; degrees or rad as its inDegrees says)",
-       path(&CliConfig::kinematics)},
-      {"kinetics", 0, "FILE", "OpenSim ID .sto of <coordinate>_moment columns, N m (forces needs it)", path(&CliConfig::kinetics)},
-      {"trial", 0, "FILE", "a JSON trial, the body POST /forces takes (docs/api.md)", path(&CliConfig::trial_json)},
-      {"thesis-input", 0, "FILE", "the thesis' Appendix H input file (rad, rad/s, N m, s)", path(&CliConfig::thesis_input)},
-  }});
+  g.push_back({"Trials (one trial by its files, or TRIAL... for a batch)",
+               {
+                   {"kinematics", 0, "FILE", "OpenSim IK .mot (or any Storage file of coordinates; degrees or rad as its inDegrees says)",
+                    path(&CliConfig::kinematics)},
+                   {"kinetics", 0, "FILE", "OpenSim ID .sto of <coordinate>_moment columns, N m (forces needs it)", path(&CliConfig::kinetics)},
+                   {"trial", 0, "FILE", "a JSON trial, the body POST /forces takes (docs/api.md)", path(&CliConfig::trial_json)},
+                   {"thesis-input", 0, "FILE", "the thesis' Appendix H input file (rad, rad/s, N m, s)", path(&CliConfig::thesis_input)},
+               }});
   std::vector<Flag> opt = {
-      {"options", 0, "FILE", "JSON object with the keys options, outputs, events, subject (the multipart options part); "
-                             "the flags below override its values", path(&CliConfig::options_file)},
-      {"criterion", 0, "TYPE", "activation (sum (F/F^dyn)^p, default), stress (sum (F/F_o^M)^p) or minmax",
-       word("/options/criterion/type")},
+      {"options", 0, "FILE",
+       "JSON object with the keys options, outputs, events, subject (the multipart options part); "
+       "the flags below override its values",
+       path(&CliConfig::options_file)},
+      {"criterion", 0, "TYPE", "activation (sum (F/F^dyn)^p, default), stress (sum (F/F_o^M)^p) or minmax", word("/options/criterion/type")},
       {"exponent", 0, "P", "the criterion's exponent p, 1 to 10, dimensionless (default 2)",
        [](CliConfig& c, const std::string& flag, const std::string& v) {
          OptionSetting s = setting("/options/criterion/exponent", Kind::Number, flag);
@@ -143,15 +145,18 @@ std::vector<FlagGroup> flagGroups() {
          s.numbers = {number(flag, v)};
          set(c, std::move(s));
        }},
-      {"outputs", 0, "LIST", "comma-separated quantities the JSON carries (default: dynamic_force,force,activation for forces, "
-                             "everything the command computes otherwise)",
+      {"outputs", 0, "LIST",
+       "comma-separated quantities the JSON carries (default: dynamic_force,force,activation for forces, "
+       "everything the command computes otherwise)",
        [](CliConfig& c, const std::string& flag, const std::string& v) {
          OptionSetting s = setting("/outputs", Kind::Strings, flag);
          s.strings = commaList(flag, v);
          set(c, std::move(s));
        }},
-      {"subject", 0, "FILE|JSON", "scale the model: an OpenSim ScaleSet file, a JSON subject file, or inline JSON such as "
-                                  "'{\"height_m\": 1.62}' (m, kg)", path(&CliConfig::subject)},
+      {"subject", 0, "FILE|JSON",
+       "scale the model: an OpenSim ScaleSet file, a JSON subject file, or inline JSON such as "
+       "'{\"height_m\": 1.62}' (m, kg)",
+       path(&CliConfig::subject)},
   };
   for (const char* side : {"", "-r", "-l"}) {
     const std::string suffix = side[0] ? std::string("_") + (side + 1) : "";
@@ -163,43 +168,54 @@ std::vector<FlagGroup> flagGroups() {
                    times("/events/toe_off" + suffix)});
   }
   g.push_back({"Request options (as POST /forces' options, outputs, events and subject)", std::move(opt)});
-  g.push_back({"Output", {
-      {"format", 0, "FORMAT", "json (default: the server's response), csv or sto (one quantity, OpenSim Storage), or thesis "
-                              "(the thesis' 16 output files as CSV, in a folder per trial; needs --out)",
-       [](CliConfig& c, const std::string& flag, const std::string& v) {
-         const std::string f = oneOf(flag, v, {"json", "csv", "sto", "thesis"});
-         c.format = f == "json" ? OutputFormat::Json : f == "csv" ? OutputFormat::Csv : f == "sto" ? OutputFormat::Storage : OutputFormat::Thesis;
-       }},
-      {"quantity", 0, "NAME", "csv and sto: the quantity (default force for forces, mt_length for geometry, static_force for muscle-state)",
-       [](CliConfig&, const std::string&, const std::string&) {}},
-      {"coordinate", 0, "NAME", "csv and sto of moment_arms: the coordinate (e.g. knee_angle)", [](CliConfig&, const std::string&, const std::string&) {}},
-      {"component", 0, "NAME", "csv and sto of moment_vectors: hip_x, hip_y, hip_z, knee_z, ankle_z or subtalar_x",
-       [](CliConfig&, const std::string&, const std::string&) {}},
-      {"out", 'o', "DIR", "write <name>.json, <name>_<quantity>.csv|.sto or the folder <name>/ here (created if missing); "
-                          "without it one trial's result goes to stdout", path(&CliConfig::out_dir)},
-  }});
-  g.push_back({"Running", {
-      {"jobs", 'j', "N", "trials computed at once (default 1); they share the --threads workers",
-       [](CliConfig& c, const std::string& flag, const std::string& v) { c.jobs = count(flag, v, 1, 256); }},
-      {"threads", 0, "N", "worker threads computing the frames of every trial (default: hardware threads)",
-       [](CliConfig& c, const std::string& flag, const std::string& v) { c.threads = count(flag, v, 1, 1024); }},
-      {"model", 0, "FILE", "the model (default: the bundled data/models/lemmm.json)",
-       [](CliConfig& c, const std::string& flag, const std::string& v) {
-         path(&CliConfig::model_path)(c, flag, v);
-         c.model_given = true;
-       }},
-      {"emg-timing", 0, "FILE", "normative EMG timing forces with heel strikes compares with (default: the bundled Perry 1992 "
-                                "table; none: no comparison)",
-       [](CliConfig& c, const std::string& flag, const std::string& v) {
-         path(&CliConfig::emg_timing_path)(c, flag, v);
-         if (v == "none") c.emg_timing_path.clear();
-         c.emg_given = true;
-       }},
-      {"quiet", 'q', nullptr, "no progress and no warnings on stderr (errors and the summary still)",
-       [](CliConfig& c, const std::string&, const std::string&) { c.quiet = true; }},
-      {"help", 'h', nullptr, "this text", [](CliConfig&, const std::string&, const std::string&) {}},
-      {"version", 0, nullptr, "lemmm's version", [](CliConfig&, const std::string&, const std::string&) {}},
-  }});
+  g.push_back(
+      {"Output",
+       {
+           {"format", 0, "FORMAT",
+            "json (default: the server's response), csv or sto (one quantity, OpenSim Storage), or thesis "
+            "(the thesis' 16 output files as CSV, in a folder per trial; needs --out)",
+            [](CliConfig& c, const std::string& flag, const std::string& v) {
+              const std::string f = oneOf(flag, v, {"json", "csv", "sto", "thesis"});
+              c.format = f == "json"  ? OutputFormat::Json
+                         : f == "csv" ? OutputFormat::Csv
+                         : f == "sto" ? OutputFormat::Storage
+                                      : OutputFormat::Thesis;
+            }},
+           {"quantity", 0, "NAME", "csv and sto: the quantity (default force for forces, mt_length for geometry, static_force for muscle-state)",
+            [](CliConfig&, const std::string&, const std::string&) {}},
+           {"coordinate", 0, "NAME", "csv and sto of moment_arms: the coordinate (e.g. knee_angle)",
+            [](CliConfig&, const std::string&, const std::string&) {}},
+           {"component", 0, "NAME", "csv and sto of moment_vectors: hip_x, hip_y, hip_z, knee_z, ankle_z or subtalar_x",
+            [](CliConfig&, const std::string&, const std::string&) {}},
+           {"out", 'o', "DIR",
+            "write <name>.json, <name>_<quantity>.csv|.sto or the folder <name>/ here (created if missing); "
+            "without it one trial's result goes to stdout",
+            path(&CliConfig::out_dir)},
+       }});
+  g.push_back({"Running",
+               {
+                   {"jobs", 'j', "N", "trials computed at once (default 1); they share the --threads workers",
+                    [](CliConfig& c, const std::string& flag, const std::string& v) { c.jobs = count(flag, v, 1, 256); }},
+                   {"threads", 0, "N", "worker threads computing the frames of every trial (default: hardware threads)",
+                    [](CliConfig& c, const std::string& flag, const std::string& v) { c.threads = count(flag, v, 1, 1024); }},
+                   {"model", 0, "FILE", "the model (default: the bundled data/models/lemmm.json)",
+                    [](CliConfig& c, const std::string& flag, const std::string& v) {
+                      path (&CliConfig::model_path)(c, flag, v);
+                      c.model_given = true;
+                    }},
+                   {"emg-timing", 0, "FILE",
+                    "normative EMG timing forces with heel strikes compares with (default: the bundled Perry 1992 "
+                    "table; none: no comparison)",
+                    [](CliConfig& c, const std::string& flag, const std::string& v) {
+                      path (&CliConfig::emg_timing_path)(c, flag, v);
+                      if (v == "none") c.emg_timing_path.clear();
+                      c.emg_given = true;
+                    }},
+                   {"quiet", 'q', nullptr, "no progress and no warnings on stderr (errors and the summary still)",
+                    [](CliConfig& c, const std::string&, const std::string&) { c.quiet = true; }},
+                   {"help", 'h', nullptr, "this text", [](CliConfig&, const std::string&, const std::string&) {}},
+                   {"version", 0, nullptr, "lemmm's version", [](CliConfig&, const std::string&, const std::string&) {}},
+               }});
   return g;
 }
 
@@ -214,12 +230,14 @@ const Flag* findFlag(const std::vector<FlagGroup>& groups, const std::string& ar
 void chooseTable(CliConfig& c, const std::string& quantity, const std::string& coordinate, const std::string& component) {
   if (c.format == OutputFormat::Json || c.format == OutputFormat::Thesis) {
     if (!quantity.empty() || !coordinate.empty() || !component.empty())
-      throw UsageError(std::string(!quantity.empty() ? "--quantity" : !coordinate.empty() ? "--coordinate" : "--component") +
+      throw UsageError(std::string(!quantity.empty()     ? "--quantity"
+                                   : !coordinate.empty() ? "--coordinate"
+                                                         : "--component") +
                        " applies to --format csv and sto only");
     return;
   }
   const service::ParameterNames flagNames{[](std::string_view p) { return "--" + std::string(p); },
-                                         [](std::string_view p) { return "--" + std::string(p); }};
+                                          [](std::string_view p) { return "--" + std::string(p); }};
   try {
     c.table = service::parseTableChoice(c.endpoint, {quantity, coordinate, component}, flagNames);
   } catch (const service::RequestError& e) {
@@ -229,8 +247,10 @@ void chooseTable(CliConfig& c, const std::string& quantity, const std::string& c
 
 void checkCombinations(const CliConfig& c) {
   const bool single = !c.kinematics.empty() || !c.kinetics.empty() || !c.trial_json.empty() || !c.thesis_input.empty();
-  if (single && !c.inputs.empty()) throw UsageError("give one trial by --kinematics/--kinetics, --trial or --thesis-input, or TRIAL... for a batch, not both");
-  if (!single && c.inputs.empty()) throw UsageError("no trial: give --kinematics FILE (--kinetics FILE), --trial FILE, --thesis-input FILE or TRIAL...");
+  if (single && !c.inputs.empty())
+    throw UsageError("give one trial by --kinematics/--kinetics, --trial or --thesis-input, or TRIAL... for a batch, not both");
+  if (!single && c.inputs.empty())
+    throw UsageError("no trial: give --kinematics FILE (--kinetics FILE), --trial FILE, --thesis-input FILE or TRIAL...");
   const int kinds = (!c.kinematics.empty() || !c.kinetics.empty()) + !c.trial_json.empty() + !c.thesis_input.empty();
   if (kinds > 1) throw UsageError("--kinematics/--kinetics, --trial and --thesis-input name one trial each: give one of them");
   if (!c.kinetics.empty() && c.kinematics.empty()) throw UsageError("--kinetics needs --kinematics");
@@ -264,10 +284,14 @@ Parsed parseCommandLine(int argc, const char* const* argv) {
       if (haveCommand) {
         c.inputs.push_back(arg);
       } else {
-        if (arg == "forces") c.endpoint = Endpoint::Forces;
-        else if (arg == "geometry") c.endpoint = Endpoint::Geometry;
-        else if (arg == "muscle-state") c.endpoint = Endpoint::MuscleState;
-        else throw UsageError("unknown command \"" + arg + "\": lemmm runs forces, geometry or muscle-state");
+        if (arg == "forces")
+          c.endpoint = Endpoint::Forces;
+        else if (arg == "geometry")
+          c.endpoint = Endpoint::Geometry;
+        else if (arg == "muscle-state")
+          c.endpoint = Endpoint::MuscleState;
+        else
+          throw UsageError("unknown command \"" + arg + "\": lemmm runs forces, geometry or muscle-state");
         haveCommand = true;
       }
       continue;

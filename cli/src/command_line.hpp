@@ -30,8 +30,8 @@ struct OptionSetting {
   std::string text;             // String
   std::vector<double> numbers;  // Number (one), Numbers
   std::vector<std::string> strings;
-  bool flag = false;            // Bool
-  std::string origin;           // the flag that set it, for messages ("--exponent")
+  bool flag = false;   // Bool
+  std::string origin;  // the flag that set it, for messages ("--exponent")
 };
 
 struct CliConfig {
@@ -40,14 +40,14 @@ struct CliConfig {
   std::string kinematics, kinetics, trial_json, thesis_input;
   // ... or a batch: files, folders and glob patterns.
   std::vector<std::string> inputs;
-  std::string options_file;  // a JSON object with the keys options, outputs, events, subject
-  std::string subject;       // an OpenSim ScaleSet file, a JSON subject file, or inline JSON ({...})
+  std::string options_file;             // a JSON object with the keys options, outputs, events, subject
+  std::string subject;                  // an OpenSim ScaleSet file, a JSON subject file, or inline JSON ({...})
   std::vector<OptionSetting> settings;  // in command-line order; a later one wins
   OutputFormat format = OutputFormat::Json;
-  service::TableChoice table;  // csv and sto: the quantity (and its coordinate or component)
-  std::string out_dir;        // empty: stdout (one trial only)
-  std::size_t jobs = 1;       // trials at once
-  std::size_t threads = 1;    // worker threads shared by every trial (default: hardware threads)
+  service::TableChoice table;               // csv and sto: the quantity (and its coordinate or component)
+  std::string out_dir;                      // empty: stdout (one trial only)
+  std::size_t jobs = 1;                     // trials at once
+  std::size_t threads = 1;                  // worker threads shared by every trial (default: hardware threads)
   std::string model_path, emg_timing_path;  // emg_timing_path empty: no EMG comparison
   bool model_given = false, emg_given = false;
   bool quiet = false;  // no progress and no warnings (errors and the summary still)

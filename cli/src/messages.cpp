@@ -94,8 +94,8 @@ std::string summaryTable(const std::vector<TrialOutcome>& outcomes, double wall_
     }
     out += "\n";
   }
-  out += std::to_string(outcomes.size()) + (outcomes.size() == 1 ? " trial: " : " trials: ") + std::to_string(outcomes.size() - failed) +
-         " ok, " + std::to_string(failed) + " failed; " + seconds(wall_seconds) + " s (--jobs " + std::to_string(jobs) + ", --threads " +
+  out += std::to_string(outcomes.size()) + (outcomes.size() == 1 ? " trial: " : " trials: ") + std::to_string(outcomes.size() - failed) + " ok, " +
+         std::to_string(failed) + " failed; " + seconds(wall_seconds) + " s (--jobs " + std::to_string(jobs) + ", --threads " +
          std::to_string(threads) + ")\n";
   return out;
 }

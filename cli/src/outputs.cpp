@@ -18,8 +18,10 @@ service::DocumentChoice documentChoice(const CliConfig& c) {
 }
 
 void chooseOutputs(const CliConfig& c, service::Request& req) {
-  if (c.format == OutputFormat::Csv || c.format == OutputFormat::Storage) req.outputs = {c.table.quantity};
-  else if (c.format == OutputFormat::Thesis) req.outputs = thesisQuantities(req.endpoint);
+  if (c.format == OutputFormat::Csv || c.format == OutputFormat::Storage)
+    req.outputs = {c.table.quantity};
+  else if (c.format == OutputFormat::Thesis)
+    req.outputs = thesisQuantities(req.endpoint);
 }
 
 std::filesystem::path outputPath(const CliConfig& c, const std::string& name) {
@@ -32,7 +34,8 @@ std::filesystem::path outputPath(const CliConfig& c, const std::string& name) {
   }
   std::string file = name + "_" + std::string(service::quantityName(c.table.quantity));
   if (c.table.quantity == service::Quantity::MomentArms) file += "_" + std::string(kCoordIds[static_cast<std::size_t>(c.table.component)]);
-  if (c.table.quantity == service::Quantity::MomentVectors) file += "_" + std::string(kMomentComponents[static_cast<std::size_t>(c.table.component)].key);
+  if (c.table.quantity == service::Quantity::MomentVectors)
+    file += "_" + std::string(kMomentComponents[static_cast<std::size_t>(c.table.component)].key);
   return dir / (file + (c.format == OutputFormat::Csv ? ".csv" : ".sto"));
 }
 

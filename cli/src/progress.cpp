@@ -85,8 +85,10 @@ void Progress::finished(std::size_t trial, bool ok, const std::string& line) {
   counters_[trial].running.store(false, std::memory_order_relaxed);
   ++finished_;
   if (!ok) ++failed_;
-  if (style_ == Style::Lines) put(line + "\n");
-  else if (style_ == Style::Bar && !stopping_) drawLocked();
+  if (style_ == Style::Lines)
+    put(line + "\n");
+  else if (style_ == Style::Bar && !stopping_)
+    drawLocked();
 }
 
 }  // namespace lemmm::cli

@@ -58,9 +58,12 @@ json parseStrictly(const std::string& text) {
   json doc = json::parse(
       text,
       [&](int, json::parse_event_t event, json& parsed) {
-        if (event == json::parse_event_t::object_start) keys.emplace_back();
-        else if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-        else if (event == json::parse_event_t::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second) duplicate = true;
+        if (event == json::parse_event_t::object_start)
+          keys.emplace_back();
+        else if (event == json::parse_event_t::object_end && !keys.empty())
+          keys.pop_back();
+        else if (event == json::parse_event_t::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second)
+          duplicate = true;
         return true;
       },
       false);

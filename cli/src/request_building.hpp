@@ -40,10 +40,10 @@ class TrialOptions {
   std::string mergeIntoBody(const std::string& body) const;
   std::string originOf(const std::string& pointer) const;
 
-  std::string options_;        // the options part's JSON; empty: none
-  std::string options_file_;   // --options, for messages
-  std::string subject_;        // the subject's text (ScaleSet XML or JSON); empty: none
-  std::string subject_origin_; // "--subject FILE"
+  std::string options_;                                       // the options part's JSON; empty: none
+  std::string options_file_;                                  // --options, for messages
+  std::string subject_;                                       // the subject's text (ScaleSet XML or JSON); empty: none
+  std::string subject_origin_;                                // "--subject FILE"
   std::vector<std::pair<std::string, std::string>> origins_;  // pointer set by a flag -> the flag
   service::RequestLimits limits_;
   std::optional<service::DecodedOptions> decoded_;  // prepare(): the options and subject parts, decoded

@@ -19,8 +19,7 @@ using service::SideResult;
 long findSlot(const ComputeResult& res, std::size_t muscle, Quantity q, int component) {
   for (std::size_t s = 0; s < res.slots.size(); ++s) {
     const service::SeriesSlot& slot = res.slots[s];
-    if (slot.muscle == muscle && slot.quantity == q && (q != Quantity::MomentVectors || slot.component == component))
-      return static_cast<long>(s);
+    if (slot.muscle == muscle && slot.quantity == q && (q != Quantity::MomentVectors || slot.component == component)) return static_cast<long>(s);
   }
   return -1;
 }

@@ -34,10 +34,14 @@ class Collector {
     const std::string f = file.filename().string();
     std::string TrialSource::*slot = nullptr;
     std::string_view suffix;
-    if (endsWith(f, kIkSuffix)) slot = &TrialSource::kinematics, suffix = kIkSuffix;
-    else if (endsWith(f, kIdSuffix)) slot = &TrialSource::kinetics, suffix = kIdSuffix;
-    else if (endsWith(f, kJsonSuffix)) slot = &TrialSource::json, suffix = kJsonSuffix;
-    else return false;
+    if (endsWith(f, kIkSuffix))
+      slot = &TrialSource::kinematics, suffix = kIkSuffix;
+    else if (endsWith(f, kIdSuffix))
+      slot = &TrialSource::kinetics, suffix = kIdSuffix;
+    else if (endsWith(f, kJsonSuffix))
+      slot = &TrialSource::json, suffix = kJsonSuffix;
+    else
+      return false;
     const std::string name = f.substr(0, f.size() - suffix.size());
     // A JSON trial and a pair of the same name in one folder are two trials (their names then collide).
     const std::string key = (file.parent_path() / name).lexically_normal().string() + (slot == &TrialSource::json ? "\x01json" : "");
@@ -99,8 +103,9 @@ void addPath(Collector& c, const std::string& path) {
   if (fs::is_directory(st)) return c.addFolder(path, path);
   if (!fs::exists(st)) throw UsageError(path + ": no such file or folder");
   if (!c.add(path))
-    throw UsageError(path + ": not a trial file: lemmm reads <name>_ik.mot (with <name>_id.sto beside it), <name>_id.sto or <name>.json; "
-                            "use --kinematics, --trial or --thesis-input for other names");
+    throw UsageError(path +
+                     ": not a trial file: lemmm reads <name>_ik.mot (with <name>_id.sto beside it), <name>_id.sto or <name>.json; "
+                     "use --kinematics, --trial or --thesis-input for other names");
 }
 
 TrialSource single(const CliConfig& c) {

@@ -10,9 +10,9 @@
 namespace lemmm::cli {
 
 struct TrialSource {
-  std::string name;  // the outputs' base name: walk for walk_ik.mot, trial for trial.json
+  std::string name;                                // the outputs' base name: walk for walk_ik.mot, trial for trial.json
   std::string kinematics, kinetics, json, thesis;  // paths (empty: not part of this trial)
-  std::string problem;  // non-empty: the trial cannot be run as found (a .mot without its .sto); it fails with this
+  std::string problem;                             // non-empty: the trial cannot be run as found (a .mot without its .sto); it fails with this
 };
 
 // The trials, sorted by name. Throws UsageError for a path that does not exist, a file that is not a

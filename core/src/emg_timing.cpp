@@ -45,8 +45,7 @@ std::shared_ptr<const EmgTiming> parseEmgTiming(std::string_view text) {
   const ojson names = doc.value("phase_names", ojson::object());
   for (auto it = phases->begin(); it != phases->end(); ++it) {
     const auto iv = percentInterval(it.value(), "/phases/" + it.key());
-    EmgPhase p{it.key(), names.contains(it.key()) && names[it.key()].is_string() ? names[it.key()].get<std::string>() : it.key(),
-               iv[0], iv[1]};
+    EmgPhase p{it.key(), names.contains(it.key()) && names[it.key()].is_string() ? names[it.key()].get<std::string>() : it.key(), iv[0], iv[1]};
     if (!out->phases.empty() && p.start_percent < out->phases.back().end_percent)
       throw ModelError("/phases/" + it.key(), "phases must follow each other in cycle order without overlap");
     out->phases.push_back(std::move(p));

@@ -12,8 +12,10 @@ std::vector<GaitEventProblem> checkGaitEvents(const GaitEvents& e) {
   const auto& hs = e.heel_strike_s;
   if (hs.size() < 2) out.push_back({GaitEventProblem::Kind::TooFew, "heel_strike", std::nullopt, "needs at least two heel strikes (one gait cycle)"});
   for (std::size_t i = 0; i < hs.size(); ++i) {
-    if (!std::isfinite(hs[i])) out.push_back({GaitEventProblem::Kind::NotFinite, "heel_strike", i, "must be a finite time in seconds"});
-    else if (i > 0 && !(hs[i] > hs[i - 1])) out.push_back({GaitEventProblem::Kind::NotIncreasing, "heel_strike", i, "heel strikes must be strictly increasing"});
+    if (!std::isfinite(hs[i]))
+      out.push_back({GaitEventProblem::Kind::NotFinite, "heel_strike", i, "must be a finite time in seconds"});
+    else if (i > 0 && !(hs[i] > hs[i - 1]))
+      out.push_back({GaitEventProblem::Kind::NotIncreasing, "heel_strike", i, "heel strikes must be strictly increasing"});
   }
   const auto& to = e.toe_off_s;
   for (std::size_t i = 0; i < to.size(); ++i) {

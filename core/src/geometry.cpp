@@ -7,8 +7,7 @@
 namespace lemmm {
 namespace {
 
-void computeMuscle(const Muscle& mu, const KinematicsData& k, double knee_rad, const FrameCoordinates* f,
-                   MuscleGeometry& out) noexcept {
+void computeMuscle(const Muscle& mu, const KinematicsData& k, double knee_rad, const FrameCoordinates* f, MuscleGeometry& out) noexcept {
   LEMMM_ASSERT(mu.path.size() <= static_cast<std::size_t>(kMaxPathPoints));
   // Active path points in pelvis axes.
   std::array<Vec3, kMaxPathPoints> x;

@@ -28,7 +28,7 @@ Mat3 shifterEuler(const Vec3& lambda, double angle) noexcept {
   const double e1 = lambda.x() * sh, e2 = lambda.y() * sh, e3 = lambda.z() * sh, e4 = std::cos(0.5 * angle);
   Mat3 S;
   S << e1 * e1 - e2 * e2 - e3 * e3 + e4 * e4, 2.0 * (e1 * e2 - e3 * e4), 2.0 * (e1 * e3 + e2 * e4),  //
-      2.0 * (e1 * e2 + e3 * e4), -e1 * e1 + e2 * e2 - e3 * e3 + e4 * e4, 2.0 * (e2 * e3 - e1 * e4),    //
+      2.0 * (e1 * e2 + e3 * e4), -e1 * e1 + e2 * e2 - e3 * e3 + e4 * e4, 2.0 * (e2 * e3 - e1 * e4),  //
       2.0 * (e1 * e3 - e2 * e4), 2.0 * (e2 * e3 + e1 * e4), -e1 * e1 - e2 * e2 + e3 * e3 + e4 * e4;
   return S;
 }
@@ -105,9 +105,18 @@ void computePositionKinematics(const Model& m, KinematicsData& d, const std::arr
   }
 
   // Ankle, subtalar, MTP: single revolutes about fixed Euler axes through the child's origin (Appendix C).
-  const Twist ankleTw = [&] { const Vec3 w = d.R[T] * m.ankle_axis; return Twist{w, -w.cross(d.p[Ta])}; }();
-  const Twist subtTw = [&] { const Vec3 w = d.R[Ta] * m.subtalar_axis; return Twist{w, -w.cross(d.p[C])}; }();
-  const Twist mtpTw = [&] { const Vec3 w = d.R[C] * m.mtp_axis; return Twist{w, -w.cross(d.p[To])}; }();
+  const Twist ankleTw = [&] {
+    const Vec3 w = d.R[T] * m.ankle_axis;
+    return Twist{w, -w.cross(d.p[Ta])};
+  }();
+  const Twist subtTw = [&] {
+    const Vec3 w = d.R[Ta] * m.subtalar_axis;
+    return Twist{w, -w.cross(d.p[C])};
+  }();
+  const Twist mtpTw = [&] {
+    const Vec3 w = d.R[C] * m.mtp_axis;
+    return Twist{w, -w.cross(d.p[To])};
+  }();
   for (int b : {Ta, C, To}) d.J[b][kAnkleAngle] = ankleTw;
   for (int b : {C, To}) d.J[b][kSubtalarAngle] = subtTw;
   d.J[To][kMtpAngle] = mtpTw;

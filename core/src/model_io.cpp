@@ -35,9 +35,7 @@ double number(const json& v, const std::string& ptr) {
   return d;
 }
 
-double numberField(const json& obj, const std::string& ptr, std::string_view key) {
-  return number(need(obj, ptr, key), child(ptr, key));
-}
+double numberField(const json& obj, const std::string& ptr, std::string_view key) { return number(need(obj, ptr, key), child(ptr, key)); }
 
 std::string stringField(const json& obj, const std::string& ptr, std::string_view key) {
   const json& v = need(obj, ptr, key);
@@ -65,18 +63,15 @@ Vec3 vec3Field(const json& obj, const std::string& ptr, std::string_view key) {
   return Vec3(a[0], a[1], a[2]);
 }
 
-NaturalCubicSpline splineFrom(const json& obj, const std::string& ptr, std::string_view xkey, std::string_view ykey,
-                              std::size_t min_knots) {
+NaturalCubicSpline splineFrom(const json& obj, const std::string& ptr, std::string_view xkey, std::string_view ykey, std::size_t min_knots) {
   const auto x = numberArray(need(obj, ptr, xkey), child(ptr, xkey));
   const auto y = numberArray(need(obj, ptr, ykey), child(ptr, ykey));
   if (x.size() != y.size())
-    throw ModelError(child(ptr, ykey), "must have as many values as " + std::string(xkey) + " (" +
-                                           std::to_string(x.size()) + "), has " + std::to_string(y.size()));
-  if (x.size() < min_knots)
-    throw ModelError(child(ptr, xkey), "needs at least " + std::to_string(min_knots) + " knots");
+    throw ModelError(child(ptr, ykey),
+                     "must have as many values as " + std::string(xkey) + " (" + std::to_string(x.size()) + "), has " + std::to_string(y.size()));
+  if (x.size() < min_knots) throw ModelError(child(ptr, xkey), "needs at least " + std::to_string(min_knots) + " knots");
   for (std::size_t i = 1; i < x.size(); ++i)
-    if (!(x[i] > x[i - 1]))
-      throw ModelError(child(child(ptr, xkey), i), "knots must be strictly increasing (sorted, no duplicates)");
+    if (!(x[i] > x[i - 1])) throw ModelError(child(child(ptr, xkey), i), "knots must be strictly increasing (sorted, no duplicates)");
   return NaturalCubicSpline(x, y);
 }
 
@@ -89,8 +84,7 @@ Vec3 unitAxis(const Vec3& a, const std::string& ptr) {
 void parseJoints(const json& doc, Model& m) {
   const std::string jp = "/joints";
   const json& joints = need(doc, "", "joints");
-  auto expect = [&](const json& j, const std::string& p, std::string_view parent, std::string_view childBody,
-                    std::string_view type) {
+  auto expect = [&](const json& j, const std::string& p, std::string_view parent, std::string_view childBody, std::string_view type) {
     if (stringField(j, p, "parent") != parent) throw ModelError(child(p, "parent"), "must be \"" + std::string(parent) + "\"");
     if (stringField(j, p, "child") != childBody) throw ModelError(child(p, "child"), "must be \"" + std::string(childBody) + "\"");
     if (stringField(j, p, "type") != type) throw ModelError(child(p, "type"), "must be \"" + std::string(type) + "\"");
@@ -118,13 +112,20 @@ void parseJoints(const json& doc, Model& m) {
     const json& j = need(joints, jp, "patella");
     expect(j, p, "tibia", "patella", "planar_z_driven");
     if (stringField(j, p, "driver") != "knee_angle") throw ModelError(child(p, "driver"), "must be \"knee_angle\"");
-    if (stringField(j, p, "rotation_spline") != "tibia_patella_rz")
-      throw ModelError(child(p, "rotation_spline"), "must be \"tibia_patella_rz\"");
+    if (stringField(j, p, "rotation_spline") != "tibia_patella_rz") throw ModelError(child(p, "rotation_spline"), "must be \"tibia_patella_rz\"");
     if (need(j, p, "translation_splines") != json::array({"tibia_patella_x", "tibia_patella_y"}))
       throw ModelError(child(p, "translation_splines"), "must be [\"tibia_patella_x\", \"tibia_patella_y\"]");
     m.knee.tibia_patella_z_m = numberField(j, p, "translation_z_m");
   }
-  struct AxisJoint { const char* key; const char* parent; const char* child; const char* coord; Vec3* t; Vec3* axis; Vec3* printed; };
+  struct AxisJoint {
+    const char* key;
+    const char* parent;
+    const char* child;
+    const char* coord;
+    Vec3* t;
+    Vec3* axis;
+    Vec3* printed;
+  };
   const AxisJoint axisJoints[] = {
       {"ankle", "tibia", "talus", "ankle_angle", &m.ankle_translation_m, &m.ankle_axis, &m.ankle_axis_printed},
       {"subtalar", "talus", "calcaneus", "subtalar_angle", &m.subtalar_translation_m, &m.subtalar_axis, &m.subtalar_axis_printed},
@@ -133,8 +134,7 @@ void parseJoints(const json& doc, Model& m) {
     const std::string p = child(jp, aj.key);
     const json& j = need(joints, jp, aj.key);
     expect(j, p, aj.parent, aj.child, "euler_axis");
-    if (stringField(j, p, "coordinate") != aj.coord)
-      throw ModelError(child(p, "coordinate"), "must be \"" + std::string(aj.coord) + "\"");
+    if (stringField(j, p, "coordinate") != aj.coord) throw ModelError(child(p, "coordinate"), "must be \"" + std::string(aj.coord) + "\"");
     *aj.t = vec3Field(j, p, "translation_m");
     *aj.printed = vec3Field(j, p, "axis");
     *aj.axis = unitAxis(*aj.printed, child(p, "axis"));
@@ -163,8 +163,7 @@ Muscle parseMuscle(const json& j, const std::string& p, int expectedNumber) {
   if (!num.is_number_integer()) throw ModelError(child(p, "number"), "must be an integer");
   mu.number = num.get<int>();
   if (mu.number != expectedNumber)
-    throw ModelError(child(p, "number"), "muscles must be numbered 1, 2, ... in Table 4.4 order; expected " +
-                                             std::to_string(expectedNumber));
+    throw ModelError(child(p, "number"), "muscles must be numbered 1, 2, ... in Table 4.4 order; expected " + std::to_string(expectedNumber));
   mu.id = stringField(j, p, "id");
   if (mu.id.empty()) throw ModelError(child(p, "id"), "must not be empty");
   mu.name = stringField(j, p, "name");
@@ -178,8 +177,7 @@ Muscle parseMuscle(const json& j, const std::string& p, int expectedNumber) {
   mu.params.optimal_fiber_length_m = positive("optimal_fiber_length_m");
   mu.params.tendon_slack_length_m = positive("tendon_slack_length_m");
   const double alpha_deg = numberField(j, p, "pennation_angle_deg");
-  if (!(alpha_deg >= 0.0 && alpha_deg < 90.0))
-    throw ModelError(child(p, "pennation_angle_deg"), "must be in [0, 90) degrees");
+  if (!(alpha_deg >= 0.0 && alpha_deg < 90.0)) throw ModelError(child(p, "pennation_angle_deg"), "must be in [0, 90) degrees");
   mu.params.pennation_angle_rad = degToRad(alpha_deg);
 
   const std::string pp = child(p, "path");
@@ -206,8 +204,7 @@ Muscle parseMuscle(const json& j, const std::string& p, int expectedNumber) {
     mu.path.push_back(std::move(point));
   }
   if (unconditional < 2) throw ModelError(pp, "at least two path points must be unconditional");
-  if (mu.path.front().active || mu.path.back().active)
-    throw ModelError(pp, "the origin and the insertion must be unconditional");
+  if (mu.path.front().active || mu.path.back().active) throw ModelError(pp, "the origin and the insertion must be unconditional");
 
   deriveMuscleTopology(mu);
   return mu;
@@ -225,8 +222,7 @@ std::shared_ptr<const Model> parseModel(std::string_view json_text, std::string 
   if (!doc.is_object()) throw ModelError("", "the model document must be a JSON object");
   auto m = std::make_shared<Model>();
   m->source = std::move(source);
-  if (stringField(doc, "", "format") != "lemmm-model/1")
-    throw ModelError("/format", "must be \"lemmm-model/1\"");
+  if (stringField(doc, "", "format") != "lemmm-model/1") throw ModelError("/format", "must be \"lemmm-model/1\"");
   m->name = stringField(doc, "", "name");
   m->description = optionalString(doc, "description");
 
@@ -237,14 +233,12 @@ std::shared_ptr<const Model> parseModel(std::string_view json_text, std::string 
     throw ModelError("/bodies", "must be exactly [\"pelvis\", \"femur\", \"tibia\", \"patella\", \"talus\", \"calcaneus\", \"toes\"]");
 
   const json& coords = need(doc, "", "coordinates");
-  if (!coords.is_array() || coords.size() != kNumCoords)
-    throw ModelError("/coordinates", "must list the 7 generalized coordinates");
+  if (!coords.is_array() || coords.size() != kNumCoords) throw ModelError("/coordinates", "must list the 7 generalized coordinates");
   for (std::size_t i = 0; i < kNumCoords; ++i) {
     const std::string p = child("/coordinates", i);
     CoordinateInfo& ci = m->coordinates[i];
     ci.id = stringField(coords[i], p, "id");
-    if (ci.id != kCoordIds[i])
-      throw ModelError(child(p, "id"), "expected \"" + std::string(kCoordIds[i]) + "\" (Table 4.3 order)");
+    if (ci.id != kCoordIds[i]) throw ModelError(child(p, "id"), "expected \"" + std::string(kCoordIds[i]) + "\" (Table 4.3 order)");
     const auto r = numberArray(need(coords[i], p, "range_rad"), child(p, "range_rad"));
     if (r.size() != 2 || !(r[0] < r[1])) throw ModelError(child(p, "range_rad"), "must be [min, max] with min < max");
     ci.min_rad = r[0];
@@ -256,9 +250,7 @@ std::shared_ptr<const Model> parseModel(std::string_view json_text, std::string 
   {
     const std::string p = "/knee_splines";
     const json& ks = need(doc, "", "knee_splines");
-    auto spl = [&](std::string_view key, std::string_view ykey) {
-      return splineFrom(need(ks, p, key), child(p, key), "knee_angle_rad", ykey, 3);
-    };
+    auto spl = [&](std::string_view key, std::string_view ykey) { return splineFrom(need(ks, p, key), child(p, key), "knee_angle_rad", ykey, 3); };
     m->knee.femur_tibia_x = spl("femur_tibia_x", "value_m");
     m->knee.femur_tibia_y = spl("femur_tibia_y", "value_m");
     m->knee.tibia_patella_x = spl("tibia_patella_x", "value_m");
@@ -278,16 +270,14 @@ std::shared_ptr<const Model> parseModel(std::string_view json_text, std::string 
   {
     const std::string p = "/curves";
     const json& c = need(doc, "", "curves");
-    m->curves.active_force_length = splineFrom(need(c, p, "active_force_length"), child(p, "active_force_length"),
-                                               "x_norm_fiber_length", "y_norm_force", 3);
-    m->curves.passive_force_length = splineFrom(need(c, p, "passive_force_length"), child(p, "passive_force_length"),
-                                                "x_norm_fiber_length", "y_norm_force", 3);
-    m->curves.force_velocity = splineFrom(need(c, p, "force_velocity"), child(p, "force_velocity"),
-                                          "x_norm_shortening_velocity", "y_norm_force", 3);
+    m->curves.active_force_length =
+        splineFrom(need(c, p, "active_force_length"), child(p, "active_force_length"), "x_norm_fiber_length", "y_norm_force", 3);
+    m->curves.passive_force_length =
+        splineFrom(need(c, p, "passive_force_length"), child(p, "passive_force_length"), "x_norm_fiber_length", "y_norm_force", 3);
+    m->curves.force_velocity = splineFrom(need(c, p, "force_velocity"), child(p, "force_velocity"), "x_norm_shortening_velocity", "y_norm_force", 3);
     const auto& fv = m->curves.force_velocity.values();
     m->curves.force_velocity_max = *std::max_element(fv.begin(), fv.end());
-    m->curves.tendon_force_strain = splineFrom(need(c, p, "tendon_force_strain"), child(p, "tendon_force_strain"),
-                                               "x_strain", "y_norm_force", 3);
+    m->curves.tendon_force_strain = splineFrom(need(c, p, "tendon_force_strain"), child(p, "tendon_force_strain"), "x_strain", "y_norm_force", 3);
   }
   {
     const std::string p = "/musculotendon";
@@ -309,8 +299,8 @@ std::shared_ptr<const Model> parseModel(std::string_view json_text, std::string 
   const json& muscles = need(doc, "", "muscles");
   if (!muscles.is_array()) throw ModelError("/muscles", "must be an array");
   if (muscles.empty() || muscles.size() > static_cast<std::size_t>(kMaxMuscles))
-    throw ModelError("/muscles", "must hold 1 to " + std::to_string(kMaxMuscles) + " muscles (the LEMMM has 43), has " +
-                                     std::to_string(muscles.size()));
+    throw ModelError("/muscles",
+                     "must hold 1 to " + std::to_string(kMaxMuscles) + " muscles (the LEMMM has 43), has " + std::to_string(muscles.size()));
   std::set<std::string> ids;
   for (std::size_t i = 0; i < muscles.size(); ++i) {
     const std::string p = child("/muscles", i);

@@ -29,9 +29,7 @@ CurveEval evalPassiveForceLength(const Model& m, double l) noexcept {
   return s.value > 0.0 ? CurveEval{s.value, s.slope} : CurveEval{0.0, 0.0};
 }
 
-double evalForceVelocity(const Model& m, double v) noexcept {
-  return std::clamp(m.curves.force_velocity.value(v), 0.0, m.curves.force_velocity_max);
-}
+double evalForceVelocity(const Model& m, double v) noexcept { return std::clamp(m.curves.force_velocity.value(v), 0.0, m.curves.force_velocity_max); }
 
 namespace {
 
@@ -108,9 +106,7 @@ void computeMusculotendon(const Model& m, const MuscleParameters& p, double lmt_
     // its line of action: V^M = V^MT cos(alpha) (d(L^M cos alpha) = dL^MT).
     out.fiber_shortening_velocity_m_s = l > 0.0 ? vmt_m_s * (h / l) : 0.0;
   } else {
-    out.state = lmt_m >= p.tendon_slack_length_m + m.mt.overstretch_fiber_length_norm * lo * cos0
-                    ? FiberState::Overstretched
-                    : FiberState::Taut;
+    out.state = lmt_m >= p.tendon_slack_length_m + m.mt.overstretch_fiber_length_norm * lo * cos0 ? FiberState::Overstretched : FiberState::Taut;
     // Bracket: at l = sin(alpha_0) the fiber is fully pennated and the tendon over-stretched (g < 0); at the
     // length that leaves the tendon exactly slack, g = F~M cos(alpha) >= 0. L~MT(l) is strictly increasing for
     // every LEMMM muscle (tests/unit/muscle_state_test.cpp), so the root is unique; the thesis' limb test
@@ -124,9 +120,19 @@ void computeMusculotendon(const Model& m, const MuscleParameters& p, double lmt_
     if (!done && lo_l < 1.0 && 1.0 < hi_l) {
       const Eval e1 = evalEquilibrium(m, n, 1.0);
       ++it;
-      if (e1.g > 0.0) { hi_l = 1.0; g_hi = e1.g; }       // ascending limb (L^MT below optimalMtLength)
-      else if (e1.g < 0.0) { lo_l = 1.0; g_lo = e1.g; }  // descending limb
-      else { x = 1.0; e = e1; done = true; }              // exactly at optimal fiber length
+      if (e1.g > 0.0) {
+        hi_l = 1.0;
+        g_hi = e1.g;
+      }  // ascending limb (L^MT below optimalMtLength)
+      else if (e1.g < 0.0) {
+        lo_l = 1.0;
+        g_lo = e1.g;
+      }  // descending limb
+      else {
+        x = 1.0;
+        e = e1;
+        done = true;
+      }  // exactly at optimal fiber length
     }
     if (!done) {
       // Safeguarded Newton from the regula-falsi point: a Newton step when it stays inside the bracket,
@@ -136,10 +142,16 @@ void computeMusculotendon(const Model& m, const MuscleParameters& p, double lmt_
       ++it;
       int slow = 0;
       while (std::abs(e.g) > kEquilibriumNewtonTolerance && it < kEquilibriumMaxIterations) {
-        if (e.g > 0.0) hi_l = x; else lo_l = x;
+        if (e.g > 0.0)
+          hi_l = x;
+        else
+          lo_l = x;
         if (hi_l - lo_l <= kEquilibriumBracketRelative * hi_l) break;
         double next = x - e.g / e.dg;
-        if (slow >= 2 || !(next > lo_l && next < hi_l)) { next = 0.5 * (lo_l + hi_l); slow = 0; }
+        if (slow >= 2 || !(next > lo_l && next < hi_l)) {
+          next = 0.5 * (lo_l + hi_l);
+          slow = 0;
+        }
         const double prev = std::abs(e.g);
         x = next;
         e = evalEquilibrium(m, n, x);

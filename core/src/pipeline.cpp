@@ -8,8 +8,7 @@ void computeForces(const Model& model, Data& data, const FrameTorques& torques, 
   solveForces(data.problem, options, data.forces);
 }
 
-void computeFrame(const Model& model, Data& data, const FrameCoordinates& f, Stage last, const FrameTorques& torques,
-                  const ForceOptions& options) {
+void computeFrame(const Model& model, Data& data, const FrameCoordinates& f, Stage last, const FrameTorques& torques, const ForceOptions& options) {
   computeGeometry(model, data, f);
   if (last == Stage::Geometry) return;
   computeMuscleStates(model, data);

@@ -12,8 +12,7 @@ NaturalCubicSpline::NaturalCubicSpline(std::span<const double> x, std::span<cons
   const std::size_t n = x_.size();
   // The model loader checks the knots (ModelError at their pointer): a violation here is a caller's bug.
   LEMMM_DEMAND(n >= 2 && y_.size() == n, "spline needs >= 2 knots and as many values");
-  for (std::size_t i = 1; i < n; ++i)
-    LEMMM_DEMAND(x_[i] > x_[i - 1], "spline knots must be strictly increasing");
+  for (std::size_t i = 1; i < n; ++i) LEMMM_DEMAND(x_[i] > x_[i - 1], "spline knots must be strictly increasing");
   // Tridiagonal system for the second derivatives with m_0 = m_{n-1} = 0 (natural end conditions).
   std::vector<double> u(n, 0.0);
   for (std::size_t i = 1; i + 1 < n; ++i) {

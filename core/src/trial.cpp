@@ -8,8 +8,7 @@ bool isFootCoordinate(int c) noexcept { return c >= kAnkleAngle && c <= kMtpAngl
 }  // namespace
 
 double toJointAngle(const Model& model, FootAngles conv, int c, double v) noexcept {
-  if (conv == FootAngles::Film && isFootCoordinate(c))
-    return filmToJointAngle(model.film_factor[c - kAnkleAngle], v);
+  if (conv == FootAngles::Film && isFootCoordinate(c)) return filmToJointAngle(model.film_factor[c - kAnkleAngle], v);
   return v;
 }
 

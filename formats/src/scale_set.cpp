@@ -30,7 +30,8 @@ std::vector<ScaleEntry> readScaleSet(std::string_view xml, const std::string& pa
   const tinyxml2::XMLElement* root = doc.FirstChildElement("OpenSimDocument");
   const tinyxml2::XMLElement* set = root ? root->FirstChildElement("ScaleSet") : doc.FirstChildElement("ScaleSet");
   const tinyxml2::XMLElement* objects = set ? set->FirstChildElement("objects") : nullptr;
-  if (!objects) throw FormatError(part, root ? lineOf(root->GetLineNum()) : 1, 0, "not an OpenSim ScaleSet: expected OpenSimDocument > ScaleSet > objects");
+  if (!objects)
+    throw FormatError(part, root ? lineOf(root->GetLineNum()) : 1, 0, "not an OpenSim ScaleSet: expected OpenSimDocument > ScaleSet > objects");
   std::vector<ScaleEntry> out;
   for (const tinyxml2::XMLElement* e = objects->FirstChildElement("Scale"); e; e = e->NextSiblingElement("Scale")) {
     const tinyxml2::XMLElement* scales = e->FirstChildElement("scales");

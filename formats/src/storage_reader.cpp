@@ -80,8 +80,7 @@ class StorageReader {
       if (k.line != 0) fail(line, 0, std::string(key) + " is given twice (also line " + std::to_string(k.line) + ")");
       std::size_t n = 0;
       const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
-      if (ec != std::errc() || ptr != value.data() + value.size())
-        fail(line, 0, std::string(key) + " " + detail::quoted(value) + " is not a count");
+      if (ec != std::errc() || ptr != value.data() + value.size()) fail(line, 0, std::string(key) + " " + detail::quoted(value) + " is not a count");
       k = {n, line};
     } else if (key == "inDegrees") {
       if (in_degrees_line_ != 0) fail(line, 0, "inDegrees is given twice (also line " + std::to_string(in_degrees_line_) + ")");
@@ -109,8 +108,7 @@ class StorageReader {
         fail(t_.columns_line, fields.index(), "more than " + std::to_string(kMaxStorageColumns) + " columns");
       t_.columns.emplace_back(name);
     }
-    if (t_.columns.front() != "time")
-      fail(t_.columns_line, 1, "the first column is " + detail::quoted(t_.columns.front()) + ", it must be time");
+    if (t_.columns.front() != "time") fail(t_.columns_line, 1, "the first column is " + detail::quoted(t_.columns.front()) + ", it must be time");
     std::vector<std::size_t> order(t_.columns.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return t_.columns[a] < t_.columns[b]; });
@@ -120,8 +118,8 @@ class StorageReader {
              "column name " + detail::quoted(t_.columns[order[i]]) + " repeats column " + std::to_string(order[i - 1] + 1));
     if (n_columns_.value && *n_columns_.value != t_.columns.size())
       fail(n_columns_.line, 0,
-           "nColumns=" + std::to_string(*n_columns_.value) + " but the row of column names (line " +
-               std::to_string(t_.columns_line) + ") names " + std::to_string(t_.columns.size()) + " columns");
+           "nColumns=" + std::to_string(*n_columns_.value) + " but the row of column names (line " + std::to_string(t_.columns_line) + ") names " +
+               std::to_string(t_.columns.size()) + " columns");
   }
 
   // The hot loop: one pass over the rows, fields parsed in place, values appended to one vector.
@@ -142,13 +140,13 @@ class StorageReader {
         break;
       }
       if (t_.rows == max_rows) {
-        fail(number, 0, t_.rows == kMaxStorageRows ? "more than " + std::to_string(kMaxStorageRows) + " rows"
-                                                   : "more than " + std::to_string(kMaxStorageCells) + " values");
+        fail(number, 0,
+             t_.rows == kMaxStorageRows ? "more than " + std::to_string(kMaxStorageRows) + " rows"
+                                        : "more than " + std::to_string(kMaxStorageCells) + " values");
       }
       std::size_t count = 0;
       do {
-        if (count == ncols)
-          fail(number, ncols + 1, "the row has more than the " + std::to_string(ncols) + " values the column names call for");
+        if (count == ncols) fail(number, ncols + 1, "the row has more than the " + std::to_string(ncols) + " values the column names call for");
         double v = 0.0;
         const char* next = detail::parseDecimalFast(p, end, v);
         if (next == nullptr) {  // not a plain decimal: the general parser, on the whole field
@@ -164,12 +162,10 @@ class StorageReader {
         while (p != end && detail::isBlank(*p)) ++p;
       } while (p != end);
       if (count != ncols)
-        fail(number, count + 1,
-             "the row has " + std::to_string(count) + " values, the column names call for " + std::to_string(ncols));
+        fail(number, count + 1, "the row has " + std::to_string(count) + " values, the column names call for " + std::to_string(ncols));
       const double time = t_.values[t_.rows * ncols];
       if (t_.rows > 0 && !(time > previous_time))
-        fail(number, 1,
-             "time " + detail::shortest(time) + " is not greater than the previous row's " + detail::shortest(previous_time));
+        fail(number, 1, "time " + detail::shortest(time) + " is not greater than the previous row's " + detail::shortest(previous_time));
       previous_time = time;
       ++t_.rows;
     }
@@ -178,8 +174,7 @@ class StorageReader {
 
   void checkCounts() const {
     if (n_rows_.value && *n_rows_.value != t_.rows)
-      fail(n_rows_.line, 0,
-           "nRows=" + std::to_string(*n_rows_.value) + " but the file has " + std::to_string(t_.rows) + " data rows");
+      fail(n_rows_.line, 0, "nRows=" + std::to_string(*n_rows_.value) + " but the file has " + std::to_string(t_.rows) + " data rows");
   }
 
   std::string_view text_;

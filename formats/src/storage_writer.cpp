@@ -14,8 +14,7 @@ namespace {
 void checkShape(const StorageTable& t) {
   if (t.columns.empty() || t.columns.front() != "time") refuse("the first column must be time");
   if (t.values.size() != t.rows * t.columns.size())
-    refuse(std::to_string(t.values.size()) + " values for " + std::to_string(t.rows) + " rows of " +
-           std::to_string(t.columns.size()) + " columns");
+    refuse(std::to_string(t.values.size()) + " values for " + std::to_string(t.rows) + " rows of " + std::to_string(t.columns.size()) + " columns");
   for (double v : t.values)
     if (!std::isfinite(v)) refuse("a value is not finite");
 }
@@ -50,8 +49,7 @@ void checkWritable(const StorageTable& t) {
     refuse("the name \"" + t.name + "\" would not read back as the name line");
   for (const auto& [key, value] : t.header) {
     const std::string line = key + "=" + value;
-    if (hasLineBreak(line) || !readsAsHeaderLine(line) || key.find('=') != std::string::npos ||
-        detail::trim(value) != value)
+    if (hasLineBreak(line) || !readsAsHeaderLine(line) || key.find('=') != std::string::npos || detail::trim(value) != value)
       refuse("header line \"" + line + "\" would not read back as itself");
   }
   for (const std::string& note : t.notes)
@@ -59,9 +57,7 @@ void checkWritable(const StorageTable& t) {
       refuse("note \"" + note + "\" would not read back as a note");
 }
 
-bool isWrittenKey(std::string_view key) {
-  return key == "version" || key == "nRows" || key == "nColumns" || key == "inDegrees";
-}
+bool isWrittenKey(std::string_view key) { return key == "version" || key == "nRows" || key == "nColumns" || key == "inDegrees"; }
 
 // The rows, each value shortest, separated by sep, one row per line.
 void appendRows(std::string& out, const StorageTable& t, char sep) {

@@ -93,8 +93,7 @@ std::vector<double> readBlock(detail::LineReader& lines, const Block& b, std::si
   for (std::size_t r = 0; r < npts; ++r) {
     if (!lines.next(line))
       fail(lines.lineNumber() + 1, 0,
-           "the file ends in the " + std::string(b.name) + " block, after " + std::to_string(r) + " of its " +
-               std::to_string(npts) + " rows");
+           "the file ends in the " + std::string(b.name) + " block, after " + std::to_string(r) + " of its " + std::to_string(npts) + " rows");
     const std::size_t number = lines.lineNumber();
     detail::FieldReader fields(uncommented(line));
     std::string_view field;
@@ -105,14 +104,12 @@ std::vector<double> readBlock(detail::LineReader& lines, const Block& b, std::si
       if (!more) out.push_back(parseField(field, number, ++count));
     }
     if (count == 0)
-      fail(number, 0, "a line without numbers inside the " + std::string(b.name) +
-                          " block: the thesis' program would read it as a row of zeros");
+      fail(number, 0, "a line without numbers inside the " + std::string(b.name) + " block: the thesis' program would read it as a row of zeros");
     if (count != b.fields || more)
       fail(number, count < b.fields ? count + 1 : b.fields + 1,
-           "a line of the " + std::string(b.name) + " block holds " + std::to_string(b.fields) + " number" +
-               (b.fields == 1 ? "" : "s") + " (" + std::string(b.format) + "), this one " +
-               (count < b.fields ? std::to_string(count) : "more") + " (its row " + std::to_string(r + 1) + " of npts = " +
-               std::to_string(npts) + ": is npts on line 1 the number of frames?)");
+           "a line of the " + std::string(b.name) + " block holds " + std::to_string(b.fields) + " number" + (b.fields == 1 ? "" : "s") + " (" +
+               std::string(b.format) + "), this one " + (count < b.fields ? std::to_string(count) : "more") + " (its row " + std::to_string(r + 1) +
+               " of npts = " + std::to_string(npts) + ": is npts on line 1 the number of frames?)");
   }
   return out;
 }
@@ -145,8 +142,7 @@ Trial readThesisInput(std::string_view text) {
   t.time_s = blocks[kTime];
   for (std::size_t r = 1; r < npts; ++r)
     if (!(t.time_s[r] > t.time_s[r - 1]))
-      fail(2 + r, 1, "time " + detail::shortest(t.time_s[r]) + " is not greater than the previous row's " +
-                         detail::shortest(t.time_s[r - 1]));
+      fail(2 + r, 1, "time " + detail::shortest(t.time_s[r]) + " is not greater than the previous row's " + detail::shortest(t.time_s[r - 1]));
   scatter(blocks[kHipAng], kHipAngleSlots, npts, t.coordinates_rad);
   scatter(blocks[kKneeAng], kKneeSlot, npts, t.coordinates_rad);
   scatter(blocks[kAnkAng], kAnkleAngleSlots, npts, t.coordinates_rad);
@@ -185,8 +181,7 @@ void appendField(std::string& out, const std::string& text, std::size_t width, s
 }
 
 template <std::size_t N>
-void appendBlock(std::string& out, const std::array<Slot, N>& slots, const std::array<const std::vector<double>*, kNumCoords>& from,
-                 std::size_t n) {
+void appendBlock(std::string& out, const std::array<Slot, N>& slots, const std::array<const std::vector<double>*, kNumCoords>& from, std::size_t n) {
   for (std::size_t r = 0; r < n; ++r) {
     for (const Slot& s : slots) {
       const std::vector<double>* v = s.coord < from.size() ? from[s.coord] : nullptr;
@@ -200,13 +195,14 @@ void appendBlock(std::string& out, const std::array<Slot, N>& slots, const std::
 [[noreturn]] void refuse(const std::string& why) { throw std::invalid_argument("writeThesisInput: " + why); }
 
 template <std::size_t N>
-std::array<const std::vector<double>*, kNumCoords> checked(const std::array<std::vector<double>, N>& series, std::size_t n,
-                                                           std::string_view what, bool required) {
+std::array<const std::vector<double>*, kNumCoords> checked(const std::array<std::vector<double>, N>& series, std::size_t n, std::string_view what,
+                                                           bool required) {
   std::array<const std::vector<double>*, kNumCoords> out{};
   for (std::size_t c = 0; c < N; ++c) {
     const std::string name = std::string(what) + "." + std::string(kCoordIds[c]);
     if (series[c].empty() && required) refuse(name + " is not given: the thesis' file has no way to leave it out");
-    if (!series[c].empty() && series[c].size() != n) refuse(name + " has " + std::to_string(series[c].size()) + " values for " + std::to_string(n) + " times");
+    if (!series[c].empty() && series[c].size() != n)
+      refuse(name + " has " + std::to_string(series[c].size()) + " values for " + std::to_string(n) + " times");
     for (double x : series[c])
       if (!std::isfinite(x)) refuse(name + " holds a non-finite number");
     out[c] = &series[c];

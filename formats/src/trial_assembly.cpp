@@ -53,10 +53,9 @@ ColumnMap mapColumns(const StorageTable& t, bool moments, std::string_view part,
     std::size_t& slot = m.column[index(role->side)][role->coord];
     if (slot != 0)
       throw FormatError(std::string(part), t.columns_line, i + 1,
-                        detail::quoted(name) + " and " + detail::quoted(t.columns[slot]) + " (column " +
-                            std::to_string(slot + 1) + ") both give the " + std::string(kSideNames[index(role->side)]) +
-                            " leg's " + std::string(kCoordIds[role->coord]) + (moments ? " moment" : "") +
-                            " (a name without _r or _l means the right leg)");
+                        detail::quoted(name) + " and " + detail::quoted(t.columns[slot]) + " (column " + std::to_string(slot + 1) +
+                            ") both give the " + std::string(kSideNames[index(role->side)]) + " leg's " + std::string(kCoordIds[role->coord]) +
+                            (moments ? " moment" : "") + " (a name without _r or _l means the right leg)");
     slot = i;
     m.suffixed = m.suffixed || role->suffixed;
     m.side_named[index(role->side)] = true;
@@ -97,14 +96,14 @@ std::vector<std::size_t> pairRows(const StorageTable& kin, const StorageTable& d
   }
   if (paired == 0)
     throw FormatError("kinetics", 0, 0,
-                      "no row pairs with a kinematics row: kinetics times " + seconds(dyn.time(0)) + " to " +
-                          seconds(dyn.time(dyn.rows - 1)) + ", kinematics times " + seconds(kin.time(0)) + " to " +
-                          seconds(kin.time(kin.rows - 1)) + ", none within 1e-4 s of another");
+                      "no row pairs with a kinematics row: kinetics times " + seconds(dyn.time(0)) + " to " + seconds(dyn.time(dyn.rows - 1)) +
+                          ", kinematics times " + seconds(kin.time(0)) + " to " + seconds(kin.time(kin.rows - 1)) +
+                          ", none within 1e-4 s of another");
   if (first_unpaired) {
     const std::size_t r = *first_unpaired;
     throw FormatError("kinetics", 0, 0,
-                      "no row within 1e-4 s of kinematics time " + seconds(kin.time(r)) + lineNote("kinematics", kin.rowLine(r)) +
-                          " (nearest " + seconds(dyn.time(partner[r])) + lineNote("kinetics", dyn.rowLine(partner[r])) + ")");
+                      "no row within 1e-4 s of kinematics time " + seconds(kin.time(r)) + lineNote("kinematics", kin.rowLine(r)) + " (nearest " +
+                          seconds(dyn.time(partner[r])) + lineNote("kinetics", dyn.rowLine(partner[r])) + ")");
   }
   return partner;
 }

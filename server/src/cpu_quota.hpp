@@ -9,7 +9,6 @@
 
 namespace lemmm::server {
 
-
 // The CPUs the cgroup quota allows (1.5 for "150000 100000"): the smallest over the process's cgroup (as
 // /proc/self/cgroup names it) and its ancestors, v2 and v1 alike; nullopt when there is no quota.
 [[nodiscard]] std::optional<double> cgroupCpuQuota(const std::string& cgroup_root = "/sys/fs/cgroup",

@@ -119,8 +119,8 @@ bool BodyBudget::take(std::uint64_t n) {
   return true;
 }
 
-BodyRead readBody(const httplib::Request& req, const httplib::ContentReader& reader, std::size_t limit,
-                  Clock::time_point deadline, BodyBudget* keep, std::vector<RequestPart>* parts) {
+BodyRead readBody(const httplib::Request& req, const httplib::ContentReader& reader, std::size_t limit, Clock::time_point deadline, BodyBudget* keep,
+                  std::vector<RequestPart>* parts) {
   BodyRead r;
   const std::string declared = req.get_header_value("Content-Length");
   if (!declared.empty() && std::strtoull(declared.c_str(), nullptr, 10) > limit) {
@@ -160,16 +160,20 @@ BodyRead readBody(const httplib::Request& req, const httplib::ContentReader& rea
         r.over_budget = true;
         return false;
       }
-      if (!multipart) r.body.append(data, n);
-      else if (!parts->empty() && !r.too_many_parts) parts->back().content.append(data, n);
+      if (!multipart)
+        r.body.append(data, n);
+      else if (!parts->empty() && !r.too_many_parts)
+        parts->back().content.append(data, n);
     }
     return true;
   };
   if (multipart) {
     r.complete = reader(
         [&](const httplib::MultipartFormData& header) {
-          if (parts->size() >= kMaxRequestParts) r.too_many_parts = true;
-          else parts->push_back(RequestPart{header.name, header.filename, {}});
+          if (parts->size() >= kMaxRequestParts)
+            r.too_many_parts = true;
+          else
+            parts->push_back(RequestPart{header.name, header.filename, {}});
           return true;
         },
         receive);

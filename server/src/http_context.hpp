@@ -41,9 +41,9 @@ struct HttpContext {
   Metrics& metrics;
   const std::string& openapi_yaml;
   Clock::duration request_timeout;
-  bool any_origin;  // cfg.cors_origins holds "*"
-  const std::string& bundled_trial;  // data/trials/winter_gait.json, for GET /trials/winter_gait.json
-  std::size_t ready_queue_threshold; // /readyz: 503 while more frame chunks wait for a worker
+  bool any_origin;                    // cfg.cors_origins holds "*"
+  const std::string& bundled_trial;   // data/trials/winter_gait.json, for GET /trials/winter_gait.json
+  std::size_t ready_queue_threshold;  // /readyz: 503 while more frame chunks wait for a worker
 };
 
 // What the connection thread knows of the request it is serving: cpp-httplib serves one request at a
@@ -57,7 +57,7 @@ struct Connection {
 
 struct RequestScope {
   bool active = false;
-  Connection connection;   // set before routing
+  Connection connection;           // set before routing
   std::size_t lingered_bytes = 0;  // discarded by the lingering close after the response
   std::string id;
   Clock::time_point start;
@@ -110,8 +110,8 @@ class BodyBudget {
 // stops at the limit or the deadline; the caller then closes the connection (RequestScope::close). A
 // multipart body is read part by part into `parts` (the size limit applies to the whole request, and at
 // most kMaxRequestParts are kept: `too_many_parts` is set past them).
-BodyRead readBody(const httplib::Request& req, const httplib::ContentReader& reader, std::size_t limit,
-                  Clock::time_point deadline, BodyBudget* keep, std::vector<RequestPart>* parts = nullptr);
+BodyRead readBody(const httplib::Request& req, const httplib::ContentReader& reader, std::size_t limit, Clock::time_point deadline, BodyBudget* keep,
+                  std::vector<RequestPart>* parts = nullptr);
 std::string seconds(double s);
 
 // ---------------------------------------------------------------------------- http_linger.cpp

@@ -18,8 +18,8 @@ using Handled = httplib::Server::HandlerResponse;
 bool handleCors(const HttpContext& ctx, const httplib::Request& req, httplib::Response& res) {
   const ServerConfig& cfg = ctx.cfg;
   const std::string origin = req.get_header_value("Origin");
-  const bool originAllowed = !origin.empty() &&
-      (ctx.any_origin || std::find(cfg.cors_origins.begin(), cfg.cors_origins.end(), origin) != cfg.cors_origins.end());
+  const bool originAllowed =
+      !origin.empty() && (ctx.any_origin || std::find(cfg.cors_origins.begin(), cfg.cors_origins.end(), origin) != cfg.cors_origins.end());
   // Responses differ by Accept-Encoding (gzip) and, with a list of origins, by Origin: say so to caches.
   res.set_header("Vary", cfg.cors_origins.empty() || ctx.any_origin ? "Accept-Encoding" : "Origin, Accept-Encoding");
   if (originAllowed) {
@@ -54,9 +54,9 @@ std::unique_ptr<Problem> framingProblem(const httplib::Request& req) {
       return problem(ProblemKind::BadRequest, "the only Transfer-Encoding accepted is \"chunked\"");
     if (req.has_header("Content-Length")) return problem(ProblemKind::BadRequest, "the request has both Content-Length and Transfer-Encoding");
   }
-  if (const std::string ce = req.get_header_value("Content-Encoding");
-      !ce.empty() && strcasecmp(ce.c_str(), "identity") != 0 && strcasecmp(ce.c_str(), "gzip") != 0 &&
-      strcasecmp(ce.c_str(), "deflate") != 0 && strcasecmp(ce.c_str(), "br") != 0)
+  if (const std::string ce = req.get_header_value("Content-Encoding"); !ce.empty() && strcasecmp(ce.c_str(), "identity") != 0 &&
+                                                                       strcasecmp(ce.c_str(), "gzip") != 0 &&
+                                                                       strcasecmp(ce.c_str(), "deflate") != 0 && strcasecmp(ce.c_str(), "br") != 0)
     return problem(ProblemKind::UnsupportedMediaType, "Content-Encoding \"" + ce + "\" is not supported (send identity, gzip, deflate or br)");
   return nullptr;
 }
@@ -121,8 +121,8 @@ Handled preRoute(HttpContext& ctx, const httplib::Request& req, httplib::Respons
     return answered();
   }
   // Methods cpp-httplib parses but does not route (TRACE, CONNECT): 405 on a known path.
-  if (req.method != "GET" && req.method != "HEAD" && req.method != "POST" && req.method != "PUT" && req.method != "PATCH" &&
-      req.method != "DELETE" && req.method != "OPTIONS") {
+  if (req.method != "GET" && req.method != "HEAD" && req.method != "POST" && req.method != "PUT" && req.method != "PATCH" && req.method != "DELETE" &&
+      req.method != "OPTIONS") {
     if (declaresBody(req)) tl.close = true;
     refuseMethod(req, res);
     return answered();
@@ -167,8 +167,7 @@ Handled answerHttpError(const HttpContext& ctx, const httplib::Request& req, htt
     if (!tl.active) tl.id = newRequestId();
     res.set_header("X-Request-Id", tl.id);
   }
-  if (!res.body.empty() || res.content_length_ > 0 || res.is_chunked_content_provider_)
-    return Handled::Unhandled;  // already a problem document
+  if (!res.body.empty() || res.content_length_ > 0 || res.is_chunked_content_provider_) return Handled::Unhandled;  // already a problem document
   std::string detail;
   switch (res.status) {
     case 400: detail = "the request is not valid HTTP/1.1"; break;
@@ -193,8 +192,8 @@ Handled answerHttpError(const HttpContext& ctx, const httplib::Request& req, htt
 void installPreRouting(HttpServer& svr, HttpContext& ctx) {
   svr.set_pre_routing_handler([&ctx](const httplib::Request& req, httplib::Response& res) { return preRoute(ctx, req, res); });
   svr.set_logger([&ctx](const httplib::Request& req, const httplib::Response& res) { logRequest(ctx, req, res); });
-  svr.set_error_handler(httplib::Server::HandlerWithResponse(
-      [&ctx](const httplib::Request& req, httplib::Response& res) { return answerHttpError(ctx, req, res); }));
+  svr.set_error_handler(
+      httplib::Server::HandlerWithResponse([&ctx](const httplib::Request& req, httplib::Response& res) { return answerHttpError(ctx, req, res); }));
   svr.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
     std::string what = "unknown error", note;
     try {

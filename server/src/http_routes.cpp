@@ -38,15 +38,13 @@ bool refuseUnreadBody(const HttpContext& ctx, BodyRead& b, httplib::Response& re
     tl.close = true;
     sendProblem(res, ProblemKind::BadRequest,
                 std::string("the request body could not be read: ") +
-                    (b.multipart ? "its parts do not follow the multipart/form-data framing (boundary, Content-Disposition), "
-                                            : "") +
+                    (b.multipart ? "its parts do not follow the multipart/form-data framing (boundary, Content-Disposition), " : "") +
                     "malformed chunked framing or Content-Encoding, or the connection was closed before the body was complete");
   } else if (!b.complete) {
     tl.close = true;
     sendProblem(res, ProblemKind::RequestTimeout,
                 "the request body did not arrive in time: the server allows " + seconds(cfg.request_timeout_s) +
-                    " s per request (--request-timeout-s) and " + std::to_string(cfg.read_timeout_s) +
-                    " s between two reads (--read-timeout-s)");
+                    " s per request (--request-timeout-s) and " + std::to_string(cfg.read_timeout_s) + " s between two reads (--read-timeout-s)");
   } else {
     return false;
   }
@@ -146,8 +144,11 @@ httplib::Server::HandlerWithContentReader computeHandler(HttpContext& ctx, Endpo
     std::vector<RequestPart> parts;
     const bool media_ok = req.is_multipart_form_data() || isJsonContentType(req.get_header_value("Content-Type"));
     if (admitPost(ctx, req, reader, budget, b, &parts, media_ok,
-                  "POST " + std::string(endpointPath(ep)) + " takes a JSON trial (Content-Type: application/json) or OpenSim files "
-                  "(multipart/form-data); got \"" + req.get_header_value("Content-Type") + "\"", res))
+                  "POST " + std::string(endpointPath(ep)) +
+                      " takes a JSON trial (Content-Type: application/json) or OpenSim files "
+                      "(multipart/form-data); got \"" +
+                      req.get_header_value("Content-Type") + "\"",
+                  res))
       serveCompute(ctx, ep, req, b, parts, requestScope().start + ctx.request_timeout, res);
     finishResponse(ctx, res);
   };
@@ -252,12 +253,9 @@ httplib::Server::Handler getHandler(HttpContext& ctx, const Route& route) {
       return [json = std::make_shared<const std::string>(encodeModel(ctx.engine.model()))](const httplib::Request&, httplib::Response& res) {
         res.set_content(*json, kJson);
       };
-    case Resource::OpenApi:
-      return [&ctx](const httplib::Request&, httplib::Response& res) { res.set_content(ctx.openapi_yaml, "application/yaml"); };
-    case Resource::Metrics:
-      return [&ctx](const httplib::Request&, httplib::Response& res) { res.set_content(ctx.metrics.render(), kMetricsType); };
-    case Resource::BundledTrial:
-      return [&ctx](const httplib::Request&, httplib::Response& res) { res.set_content(ctx.bundled_trial, kJson); };
+    case Resource::OpenApi: return [&ctx](const httplib::Request&, httplib::Response& res) { res.set_content(ctx.openapi_yaml, "application/yaml"); };
+    case Resource::Metrics: return [&ctx](const httplib::Request&, httplib::Response& res) { res.set_content(ctx.metrics.render(), kMetricsType); };
+    case Resource::BundledTrial: return [&ctx](const httplib::Request&, httplib::Response& res) { res.set_content(ctx.bundled_trial, kJson); };
     case Resource::WebApp:
       if (const WebAsset* a = findWebAsset(route.path)) return webAssetHandler(*a);
       return [](const httplib::Request& req, httplib::Response& res) {
@@ -276,8 +274,10 @@ httplib::Server::Handler getHandler(HttpContext& ctx, const Route& route) {
 void installGet(HttpServer& svr, HttpContext& ctx, const Route& route) {
   for (const std::string& path : routePaths(route))
     svr.Get(path, [&ctx, &route, h = getHandler(ctx, route)](const httplib::Request& req, httplib::Response& res) {
-      if (route.needs_auth && !isAuthorized(ctx, req)) refuseUnauthorized(res, req.has_header("Authorization"));
-      else h(req, res);
+      if (route.needs_auth && !isAuthorized(ctx, req))
+        refuseUnauthorized(res, req.has_header("Authorization"));
+      else
+        h(req, res);
       finishResponse(ctx, res);
     });
 }

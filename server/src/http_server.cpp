@@ -76,9 +76,8 @@ void watchSignals(HttpServer& svr, Metrics& metrics, const ServerConfig& cfg, co
     if (got == SIGUSR1) return;
     if (got != 0) logJson("info", "second stop signal during the shutdown delay: draining now", {});
   }
-  logJson("info", "draining", {{"signal", jsonString(name)},
-                               {"in_flight", std::to_string(metrics.inFlight())},
-                               {"drain_timeout_s", seconds(cfg.drain_timeout_s)}});
+  logJson("info", "draining",
+          {{"signal", jsonString(name)}, {"in_flight", std::to_string(metrics.inFlight())}, {"drain_timeout_s", seconds(cfg.drain_timeout_s)}});
   ::shutdown(svr.listeningSocket(), SHUT_RDWR);
   const int got = waitSignal(stopSignals, Clock::now() + duration(cfg.drain_timeout_s));
   if (got == SIGUSR1) return;  // drained
@@ -116,8 +115,13 @@ int runServer(const ServerConfig& cfg, const LoadedModel& loaded, const std::str
                         {"git_commit", std::string(build.git_commit)},
                         {"model", model.name},
                         {"model_sha256", provenance.model_sha256}});
-  HttpContext ctx{cfg, engine, metrics, openapi_yaml, duration(cfg.request_timeout_s),
-                  std::find(cfg.cors_origins.begin(), cfg.cors_origins.end(), "*") != cfg.cors_origins.end(), bundledTrial,
+  HttpContext ctx{cfg,
+                  engine,
+                  metrics,
+                  openapi_yaml,
+                  duration(cfg.request_timeout_s),
+                  std::find(cfg.cors_origins.begin(), cfg.cors_origins.end(), "*") != cfg.cors_origins.end(),
+                  bundledTrial,
                   cfg.ready_queue_threshold > 0 ? cfg.ready_queue_threshold : std::max<std::size_t>(1, cfg.queue_capacity / 2)};
   installPreRouting(svr, ctx);
   installRoutes(svr, ctx);
@@ -129,30 +133,32 @@ int runServer(const ServerConfig& cfg, const LoadedModel& loaded, const std::str
   }
 
   if (!svr.bind_to_port(cfg.host, cfg.port) || (cfg.admin_port > 0 && !admin.bind_to_port(cfg.host, cfg.admin_port))) {
-    logJson("error", "cannot listen", {{"host", jsonString(cfg.host)}, {"port", std::to_string(cfg.port)}, {"admin_port", std::to_string(cfg.admin_port)}});
+    logJson("error", "cannot listen",
+            {{"host", jsonString(cfg.host)}, {"port", std::to_string(cfg.port)}, {"admin_port", std::to_string(cfg.admin_port)}});
     return 1;
   }
   std::thread adminThread;
   if (cfg.admin_port > 0) adminThread = std::thread([&admin] { admin.listen_after_bind(); });
   std::thread signals([&] { watchSignals(svr, metrics, cfg, stopSignals); });
-  logJson("info", "listening", {{"url", jsonString("http://" + cfg.host + ":" + std::to_string(cfg.port))},
-                                {"admin_port", std::to_string(cfg.admin_port)},
-                                {"version", jsonString(versionText())},
-                                {"model", jsonString(model.name)},
-                                {"model_sha256", jsonString(provenance.model_sha256)},
-                                {"muscles", std::to_string(model.muscles.size())},
-                                {"model_file", jsonString(model.source)},
-                                {"threads", std::to_string(engine.pool().threadCount())},
-                                {"ipopt_lane", engine.ipoptLane() ? "true" : "false"},
-                                {"connection_threads", std::to_string(connections)},
-                                {"max_body_bytes", std::to_string(cfg.max_body_bytes)},
-                                {"max_frames", std::to_string(cfg.max_frames)},
-                                {"request_timeout_s", seconds(cfg.request_timeout_s)},
-                                {"ready_queue_threshold", std::to_string(ctx.ready_queue_threshold)},
-                                {"shutdown_delay_s", seconds(cfg.shutdown_delay_s)},
-                                {"drain_timeout_s", seconds(cfg.drain_timeout_s)},
-                                {"auth", cfg.auth_token.empty() ? "false" : "true"},
-                                {"cors_origins", std::to_string(cfg.cors_origins.size())}});
+  logJson("info", "listening",
+          {{"url", jsonString("http://" + cfg.host + ":" + std::to_string(cfg.port))},
+           {"admin_port", std::to_string(cfg.admin_port)},
+           {"version", jsonString(versionText())},
+           {"model", jsonString(model.name)},
+           {"model_sha256", jsonString(provenance.model_sha256)},
+           {"muscles", std::to_string(model.muscles.size())},
+           {"model_file", jsonString(model.source)},
+           {"threads", std::to_string(engine.pool().threadCount())},
+           {"ipopt_lane", engine.ipoptLane() ? "true" : "false"},
+           {"connection_threads", std::to_string(connections)},
+           {"max_body_bytes", std::to_string(cfg.max_body_bytes)},
+           {"max_frames", std::to_string(cfg.max_frames)},
+           {"request_timeout_s", seconds(cfg.request_timeout_s)},
+           {"ready_queue_threshold", std::to_string(ctx.ready_queue_threshold)},
+           {"shutdown_delay_s", seconds(cfg.shutdown_delay_s)},
+           {"drain_timeout_s", seconds(cfg.drain_timeout_s)},
+           {"auth", cfg.auth_token.empty() ? "false" : "true"},
+           {"cors_origins", std::to_string(cfg.cors_origins.size())}});
   const bool ok = svr.listen_after_bind();
   pthread_kill(signals.native_handle(), SIGUSR1);
   signals.join();

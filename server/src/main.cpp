@@ -33,9 +33,7 @@ int main(int argc, char** argv) {
   switch (flags.action) {
     case ParsedFlags::Action::Help: std::fputs(lemmm::server::usageText().c_str(), stdout); return 0;
     case ParsedFlags::Action::Version: std::printf("%s\n", lemmm::server::versionText().c_str()); return 0;
-    case ParsedFlags::Action::Error:
-      std::fprintf(stderr, "lemmm-server: %s\n%s", flags.error.c_str(), lemmm::server::usageText().c_str());
-      return 2;
+    case ParsedFlags::Action::Error: std::fprintf(stderr, "lemmm-server: %s\n%s", flags.error.c_str(), lemmm::server::usageText().c_str()); return 2;
     case ParsedFlags::Action::Probe: return lemmm::server::probeHealth(cfg, flags.probe_path);
     case ParsedFlags::Action::Serve: break;
   }

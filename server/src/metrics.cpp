@@ -8,9 +8,7 @@
 namespace lemmm::server {
 
 namespace {
-double unixNow() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+double unixNow() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
 std::uint64_t statusField(const char* name) {
   std::ifstream in("/proc/self/status");
   std::string line;
@@ -35,8 +33,10 @@ std::string labelValue(std::string_view v) {
   std::string out;
   for (char c : v) {
     if (c == '\\' || c == '"') out += '\\';
-    if (c == '\n') out += "\\n";
-    else out += c;
+    if (c == '\n')
+      out += "\\n";
+    else
+      out += c;
   }
   return out;
 }
@@ -44,8 +44,7 @@ std::string labelValue(std::string_view v) {
 
 void Metrics::setBuildInfo(const std::vector<std::pair<std::string, std::string>>& labels) {
   std::string line = "lemmm_build_info{";
-  for (std::size_t i = 0; i < labels.size(); ++i)
-    line += (i ? "," : "") + labels[i].first + "=\"" + labelValue(labels[i].second) + "\"";
+  for (std::size_t i = 0; i < labels.size(); ++i) line += (i ? "," : "") + labels[i].first + "=\"" + labelValue(labels[i].second) + "\"";
   build_info_ = line + "} 1\n";
 }
 
@@ -85,8 +84,7 @@ std::string Metrics::render() const {
   {
     std::lock_guard<std::mutex> lock(mu_);
     family("lemmm_http_requests_total", "counter", "HTTP requests answered, by route and status code.");
-    for (const auto& [k, v] : requests_)
-      o << "lemmm_http_requests_total{route=\"" << k.first << "\",status=\"" << k.second << "\"} " << v << '\n';
+    for (const auto& [k, v] : requests_) o << "lemmm_http_requests_total{route=\"" << k.first << "\",status=\"" << k.second << "\"} " << v << '\n';
     family("lemmm_http_request_duration_seconds", "histogram",
            "Time from the request's first byte being parsed to its response being written, by route.");
     for (const auto& [route, h] : latency_) {
@@ -103,8 +101,7 @@ std::string Metrics::render() const {
     for (const auto& [route, v] : frames_) o << "lemmm_frames_computed_total{route=\"" << route << "\"} " << v << '\n';
     family("lemmm_solver_frames_total", "counter", "Frames of /forces requests by static-optimization status.");
     for (int s = 0; s < kStatuses; ++s)
-      o << "lemmm_solver_frames_total{status=\"" << toString(static_cast<FrameStatus>(s)) << "\"} "
-        << solver_[static_cast<std::size_t>(s)] << '\n';
+      o << "lemmm_solver_frames_total{status=\"" << toString(static_cast<FrameStatus>(s)) << "\"} " << solver_[static_cast<std::size_t>(s)] << '\n';
   }
   if (!build_info_.empty()) {
     family("lemmm_build_info", "gauge", "The server's build and model: always 1, the labels say which.");

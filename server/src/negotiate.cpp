@@ -66,20 +66,25 @@ std::optional<ResponseFormat> fromAccept(std::string_view accept) {
 
 }  // namespace
 
-Negotiated negotiate(Endpoint endpoint, std::string_view accept, std::string_view format, std::string_view quantity,
-                     std::string_view coordinate, std::string_view component) {
+Negotiated negotiate(Endpoint endpoint, std::string_view accept, std::string_view format, std::string_view quantity, std::string_view coordinate,
+                     std::string_view component) {
   Negotiated n;
   if (!format.empty()) {
-    if (format == "json") n.format = ResponseFormat::Json;
-    else if (format == "csv") n.format = ResponseFormat::Csv;
-    else if (format == "sto") n.format = ResponseFormat::Storage;
-    else badParameter("format", "must be json, csv or sto");
+    if (format == "json")
+      n.format = ResponseFormat::Json;
+    else if (format == "csv")
+      n.format = ResponseFormat::Csv;
+    else if (format == "sto")
+      n.format = ResponseFormat::Storage;
+    else
+      badParameter("format", "must be json, csv or sto");
   } else if (!trim(accept).empty()) {
     const auto f = fromAccept(accept);
     if (!f)
       throw RequestError(makeProblem(ProblemKind::NotAcceptable,
                                      "the compute endpoints answer application/json, text/csv or text/x-opensim-storage; the "
-                                     "request's Accept (\"" + std::string(accept) + "\") allows none of them"));
+                                     "request's Accept (\"" +
+                                         std::string(accept) + "\") allows none of them"));
     n.format = *f;
   }
   if (n.format == ResponseFormat::Json) {

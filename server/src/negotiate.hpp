@@ -21,7 +21,7 @@ struct Negotiated {
 // From the Accept header (media ranges with q-values; absent: JSON) and the query parameters format
 // (json, csv, sto: it wins over Accept), quantity, coordinate and component (parseTableChoice).
 // Throws RequestError: 406 when no format the server writes is acceptable, 422 for a bad parameter.
-Negotiated negotiate(Endpoint endpoint, std::string_view accept, std::string_view format, std::string_view quantity,
-                     std::string_view coordinate, std::string_view component);
+Negotiated negotiate(Endpoint endpoint, std::string_view accept, std::string_view format, std::string_view quantity, std::string_view coordinate,
+                     std::string_view component);
 
 }  // namespace lemmm::server

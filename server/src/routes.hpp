@@ -17,12 +17,12 @@ using namespace lemmm::service;  // the server speaks HTTP for the service's typ
 enum class Resource : std::uint8_t { Compute, Health, Live, Ready, Model, OpenApi, Metrics, BundledTrial, WebApp };
 
 struct Route {
-  std::string_view path;    // the unversioned path; with `versioned`, also served under kApiPrefix
+  std::string_view path;  // the unversioned path; with `versioned`, also served under kApiPrefix
   Resource resource;
-  Endpoint endpoint;        // for Resource::Compute
-  bool needs_auth;          // with --auth-token-file / LEMMM_AUTH_TOKEN
-  bool versioned;           // an API route: also at /v1<path> (the unversioned path is its alias)
-  bool admin;               // also on the admin listener (--admin-port): the probes and /metrics
+  Endpoint endpoint;  // for Resource::Compute
+  bool needs_auth;    // with --auth-token-file / LEMMM_AUTH_TOKEN
+  bool versioned;     // an API route: also at /v1<path> (the unversioned path is its alias)
+  bool admin;         // also on the admin listener (--admin-port): the probes and /metrics
   [[nodiscard]] bool isCompute() const noexcept { return resource == Resource::Compute; }
   // The Allow header of the route (405 answers and OPTIONS). POST /model derives a subject's model.
   [[nodiscard]] std::string_view allow() const noexcept {

@@ -57,9 +57,7 @@ std::vector<Option> options(ServerConfig& c) {
   auto count = [](std::size_t& field, std::size_t min, std::size_t max) {
     return [&field, min, max](const char* v) { return parseCount(v, field, min, max); };
   };
-  auto secs = [](double& field, double min, double max) {
-    return [&field, min, max](const char* v) { return parseSeconds(v, field, min, max); };
-  };
+  auto secs = [](double& field, double min, double max) { return [&field, min, max](const char* v) { return parseSeconds(v, field, min, max); }; };
   auto whole = [](int& field, int min, int max) {
     return [&field, min, max](const char* v) {
       std::size_t x = 0;
@@ -70,34 +68,46 @@ std::vector<Option> options(ServerConfig& c) {
   };
   return {
       {"port", "LEMMM_PORT", "TCP port (default 8080)", whole(c.port, 1, 65535)},
-      {"host", "LEMMM_HOST", "address to bind (default 0.0.0.0)", [&c](const char* v) { c.host = v; return *v != 0; }},
+      {"host", "LEMMM_HOST", "address to bind (default 0.0.0.0)",
+       [&c](const char* v) {
+         c.host = v;
+         return *v != 0;
+       }},
       {"admin-port", "LEMMM_ADMIN_PORT",
        "also serve /livez, /readyz, /healthz and /metrics on this port, with a listener and threads of their own (default: none)",
        whole(c.admin_port, 1, 65535)},
       {"model", "LEMMM_MODEL", "model file (default: the bundled data/models/lemmm.json)",
-       [&c](const char* v) { c.model_path = v; return *v != 0; }},
-      {"emg-timing", "LEMMM_EMG_TIMING", "normative EMG timing for /forces with gait events (default: the bundled data/emg/perry1992_emg_timing.json; \"none\": no comparison)",
-       [&c](const char* v) { c.emg_timing_path = std::string(v) == "none" ? std::string() : std::string(v); return *v != 0; }},
+       [&c](const char* v) {
+         c.model_path = v;
+         return *v != 0;
+       }},
+      {"emg-timing", "LEMMM_EMG_TIMING",
+       "normative EMG timing for /forces with gait events (default: the bundled data/emg/perry1992_emg_timing.json; \"none\": no comparison)",
+       [&c](const char* v) {
+         c.emg_timing_path = std::string(v) == "none" ? std::string() : std::string(v);
+         return *v != 0;
+       }},
       {"threads", "LEMMM_THREADS", "worker threads computing frames (default: the CPUs the cgroup quota and the affinity mask allow)",
        count(c.threads, 1, 1024)},
       {"solvers", "LEMMM_SOLVERS", "solvers a request may choose: dual_newton,ipopt (default) or dual_newton (ipopt is refused, 422)",
        [&c](const char* v) {
          bool dual = false, ipopt = false;
          for (const std::string& s : commaList(v)) {
-           if (s == "dual_newton") dual = true;
-           else if (s == "ipopt") ipopt = true;
-           else return false;
+           if (s == "dual_newton")
+             dual = true;
+           else if (s == "ipopt")
+             ipopt = true;
+           else
+             return false;
          }
          c.allow_ipopt = ipopt;
          return dual;  // the default solver is always allowed
        }},
-      {"queue-capacity", "LEMMM_QUEUE_CAPACITY", "frame chunks waiting for a worker before 503 (default 4096)",
-       count(c.queue_capacity, 1, 1u << 24)},
+      {"queue-capacity", "LEMMM_QUEUE_CAPACITY", "frame chunks waiting for a worker before 503 (default 4096)", count(c.queue_capacity, 1, 1u << 24)},
       {"ready-queue-threshold", "LEMMM_READY_QUEUE_THRESHOLD",
        "/readyz answers 503 while more frame chunks than this wait for a worker (default: half of --queue-capacity)",
        count(c.ready_queue_threshold, 1, 1u << 24)},
-      {"connection-threads", "LEMMM_CONNECTION_THREADS", "connections served at once (default 128)",
-       count(c.connection_threads, 4, 4096)},
+      {"connection-threads", "LEMMM_CONNECTION_THREADS", "connections served at once (default 128)", count(c.connection_threads, 4, 4096)},
       {"max-body-bytes", "LEMMM_MAX_BODY_BYTES", "largest request body, bytes (default 67108864 = 64 MiB)",
        count(c.max_body_bytes, 1024, std::size_t{1} << 34)},
       {"max-inflight-body-bytes", "LEMMM_MAX_INFLIGHT_BODY_BYTES",
@@ -106,15 +116,13 @@ std::vector<Option> options(ServerConfig& c) {
       {"max-frames", "LEMMM_MAX_FRAMES", "most frames per request (default 100000)", count(c.max_frames, 1, 100000000)},
       {"request-timeout-s", "LEMMM_REQUEST_TIMEOUT_S", "time for reading, queueing and computing a request, s (default 120)",
        secs(c.request_timeout_s, 0.01, 86400)},
-      {"read-timeout-s", "LEMMM_READ_TIMEOUT_S", "idle time allowed between two reads of a request, s (default 5)",
-       whole(c.read_timeout_s, 1, 3600)},
+      {"read-timeout-s", "LEMMM_READ_TIMEOUT_S", "idle time allowed between two reads of a request, s (default 5)", whole(c.read_timeout_s, 1, 3600)},
       {"keep-alive-requests", "LEMMM_KEEP_ALIVE_REQUESTS", "requests per kept-alive connection (default 100)",
        count(c.keep_alive_requests, 1, 1000000)},
       {"keep-alive-timeout-s", "LEMMM_KEEP_ALIVE_TIMEOUT_S", "idle time before a kept-alive connection closes, s (default 5)",
        whole(c.keep_alive_timeout_s, 1, 3600)},
       {"shutdown-delay-s", "LEMMM_SHUTDOWN_DELAY_S",
-       "after SIGTERM, keep accepting and serving this long while /readyz answers 503, then drain, s (default 5)",
-       secs(c.shutdown_delay_s, 0, 3600)},
+       "after SIGTERM, keep accepting and serving this long while /readyz answers 503, then drain, s (default 5)", secs(c.shutdown_delay_s, 0, 3600)},
       {"drain-timeout-s", "LEMMM_DRAIN_TIMEOUT_S", "after the shutdown delay, time for requests in flight, s (default 30)",
        secs(c.drain_timeout_s, 0, 86400)},
       {"auth-token-file", "LEMMM_AUTH_TOKEN_FILE", "file holding the bearer token every route but the probes requires",
@@ -138,14 +146,16 @@ std::vector<Option> options(ServerConfig& c) {
 
 std::string usageText() {
   ServerConfig scratch;
-  std::string out = "usage: lemmm-server [--OPTION VALUE | --OPTION=VALUE]...\n"
-                    "       lemmm-server --probe[=PATH] [--port N] [--admin-port N]   lemmm-server --version\n";
+  std::string out =
+      "usage: lemmm-server [--OPTION VALUE | --OPTION=VALUE]...\n"
+      "       lemmm-server --probe[=PATH] [--port N] [--admin-port N]   lemmm-server --version\n";
   char line[512];
   for (const Option& o : options(scratch)) {
     std::snprintf(line, sizeof line, "  --%-24s %s [env %s]\n", o.flag, o.help, o.env);
     out += line;
   }
-  std::snprintf(line, sizeof line, "  %-26s %s\n", "LEMMM_AUTH_TOKEN", "env only: the bearer token itself (a token on the command line would show in ps)");
+  std::snprintf(line, sizeof line, "  %-26s %s\n", "LEMMM_AUTH_TOKEN",
+                "env only: the bearer token itself (a token on the command line would show in ps)");
   out += line;
   std::snprintf(line, sizeof line, "  --%-24s %s\n", "probe[=PATH]",
                 "GET PATH (default /livez) on 127.0.0.1, on --admin-port if given, else --port; exit 0 on a 200 (container health checks)");

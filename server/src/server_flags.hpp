@@ -19,8 +19,7 @@ struct ParsedFlags {
 
 // Reads the environment (through getenv, so that tests can give their own) and then argv[1..argc) into
 // cfg, whose fields hold the defaults on entry.
-ParsedFlags parseServerFlags(int argc, const char* const* argv, ServerConfig& cfg,
-                             const std::function<const char*(const char*)>& getenv);
+ParsedFlags parseServerFlags(int argc, const char* const* argv, ServerConfig& cfg, const std::function<const char*(const char*)>& getenv);
 
 // `lemmm-server --help`: every flag with its variable and default.
 std::string usageText();

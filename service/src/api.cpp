@@ -9,10 +9,21 @@ struct QuantityInfo {
   std::string_view unit;
 };
 constexpr std::array<QuantityInfo, kNumQuantities> kQuantities = {{
-    {"mt_length", "m"}, {"mt_shortening_velocity", "m/s"}, {"moment_arms", "m"}, {"moment_vectors", "m"},
-    {"fiber_length", "m"}, {"tendon_length", "m"}, {"tendon_strain", "1"}, {"pennation_angle", "rad"},
-    {"fiber_shortening_velocity", "m/s"}, {"static_force", "N"}, {"tendon_force", "N"}, {"dynamic_force", "N"},
-    {"state", "1"}, {"force", "N"}, {"activation", "1"},
+    {"mt_length", "m"},
+    {"mt_shortening_velocity", "m/s"},
+    {"moment_arms", "m"},
+    {"moment_vectors", "m"},
+    {"fiber_length", "m"},
+    {"tendon_length", "m"},
+    {"tendon_strain", "1"},
+    {"pennation_angle", "rad"},
+    {"fiber_shortening_velocity", "m/s"},
+    {"static_force", "N"},
+    {"tendon_force", "N"},
+    {"dynamic_force", "N"},
+    {"state", "1"},
+    {"force", "N"},
+    {"activation", "1"},
 }};
 
 }  // namespace

@@ -87,8 +87,7 @@ bool allFinite(const Model& model, const FrameCoordinates& in, const Data& d, St
 
 std::uint8_t muscleFlags(const MuscleState& st) {
   return static_cast<std::uint8_t>((st.strain_warning ? kFlagStrain : 0) | (st.velocity_warning ? kFlagVelocity : 0) |
-                                   (!st.converged ? kFlagUnconverged : 0) |
-                                   (st.state == FiberState::Overstretched ? kFlagOverstretched : 0));
+                                   (!st.converged ? kFlagUnconverged : 0) | (st.state == FiberState::Overstretched ? kFlagOverstretched : 0));
 }
 
 // Keeps what the response carries of frame i (only the requested series).
@@ -127,8 +126,11 @@ LoadedModel loadModelFile(const std::string& path) {
 }
 
 Engine::Engine(const Model& model, Provenance provenance, const EngineConfig& config, std::shared_ptr<const EmgTiming> emg)
-    : model_(model), provenance_(std::move(provenance)), pool_{std::make_unique<WorkerPool>(config.threads, config.queue_capacity), {}},
-      emg_(std::move(emg)), models_(model, config.model_cache_capacity) {
+    : model_(model),
+      provenance_(std::move(provenance)),
+      pool_{std::make_unique<WorkerPool>(config.threads, config.queue_capacity), {}},
+      emg_(std::move(emg)),
+      models_(model, config.model_cache_capacity) {
   if (config.ipopt_lane) ipopt_.emplace(Lane{std::make_unique<WorkerPool>(1, config.queue_capacity), {}});
   for (Lane* lane : {&pool_, ipopt_ ? &*ipopt_ : nullptr})
     if (lane)
@@ -144,7 +146,8 @@ void keepSlots(ComputeResult& res, const std::vector<bool>& keep) {
   for (SideResult& side : res.sides) {
     std::size_t to = 0;
     for (std::size_t s = 0; s < res.slots.size(); ++s)
-      if (keep[s]) std::copy_n(side.values.begin() + static_cast<std::ptrdiff_t>(s * n), n, side.values.begin() + static_cast<std::ptrdiff_t>(to++ * n));
+      if (keep[s])
+        std::copy_n(side.values.begin() + static_cast<std::ptrdiff_t>(s * n), n, side.values.begin() + static_cast<std::ptrdiff_t>(to++ * n));
     side.values.resize(to * n);
   }
   std::size_t to = 0;
@@ -167,8 +170,10 @@ Computed Engine::compute(Request request, const DocumentChoice& document, std::c
 }
 
 void Engine::write(const Computed& c, const ResponseSink& sink) const {
-  if (c.document.format == ResponseFormat::Json) writeResponse(model_, c.request, c.result, sink, &provenance_);
-  else sink(encodeTable(model_, c.request, c.result, c.document.format, c.document.table, &provenance_));
+  if (c.document.format == ResponseFormat::Json)
+    writeResponse(model_, c.request, c.result, sink, &provenance_);
+  else
+    sink(encodeTable(model_, c.request, c.result, c.document.format, c.document.table, &provenance_));
 }
 
 std::string Engine::document(const Computed& c) const {

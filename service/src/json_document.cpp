@@ -13,9 +13,12 @@ namespace lemmm::service::decoding {
 std::string escapePointerToken(std::string_view s) {
   std::string out;
   for (char c : s) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }
@@ -112,8 +115,10 @@ class OverflowFilter {
       return k > start;
     };
     if (k < t.size() && t[k] == '-') ++k;
-    if (k < t.size() && t[k] == '0') ++k;
-    else if (!digits()) return false;
+    if (k < t.size() && t[k] == '0')
+      ++k;
+    else if (!digits())
+      return false;
     if (k < t.size() && t[k] == '.' && (++k, !digits())) return false;
     if (k < t.size() && (t[k] == 'e' || t[k] == 'E')) {
       ++k;
@@ -129,9 +134,12 @@ class OverflowFilter {
     if (i_ < blankUntil_) {
       cur_ = ' ';
     } else if (inString_) {
-      if (escape_) escape_ = false;
-      else if (c == '\\') escape_ = true;
-      else if (c == '"') inString_ = false;
+      if (escape_)
+        escape_ = false;
+      else if (c == '\\')
+        escape_ = true;
+      else if (c == '"')
+        inString_ = false;
     } else if (c == '"') {
       inString_ = true;
     } else if (i_ >= tokenEnd_ && (c == '-' || (c >= '0' && c <= '9'))) {
@@ -192,12 +200,17 @@ class PointerTracker : public nlohmann::json_sax<json> {
     Frame& f = stack_.back();
     f.key = k;
     f.hasKey = true;
-    if (!f.keys.insert(k).second)
-      problems.add(ItemCode::DuplicateKey, pointer(), "duplicate key: this key appears earlier in the same object");
+    if (!f.keys.insert(k).second) problems.add(ItemCode::DuplicateKey, pointer(), "duplicate key: this key appears earlier in the same object");
     return true;
   }
-  bool end_object() override { stack_.pop_back(); return true; }
-  bool end_array() override { stack_.pop_back(); return true; }
+  bool end_object() override {
+    stack_.pop_back();
+    return true;
+  }
+  bool end_array() override {
+    stack_.pop_back();
+    return true;
+  }
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& ex) override {
     overflow = ex.id == 406;
     message = ex.what();
@@ -257,11 +270,10 @@ struct TooManyValues {};
   const ProblemList& p = tracker.problems;
   std::size_t overflows = 0;
   for (const ProblemItem& item : p.items()) overflows += item.code == ItemCode::Overflow;
-  std::string detail =
-      overflows == 0 ? "The request body repeats a key in an object; which value was meant is ambiguous (RFC 8259 section 4)."
-      : overflows == p.items().size()
-          ? std::to_string(p.count()) + " number(s) in the body beyond the range of double precision"
-          : std::to_string(p.count()) + " problems in the body: numbers beyond the range of double precision and repeated keys";
+  std::string detail = overflows == 0 ? "The request body repeats a key in an object; which value was meant is ambiguous (RFC 8259 section 4)."
+                       : overflows == p.items().size()
+                           ? std::to_string(p.count()) + " number(s) in the body beyond the range of double precision"
+                           : std::to_string(p.count()) + " problems in the body: numbers beyond the range of double precision and repeated keys";
   if (p.count() > p.items().size()) detail += " (the first " + std::to_string(p.items().size()) + " are listed)";
   throw RequestError(makeProblem(ProblemKind::InvalidTrial, std::move(detail), p.items()));
 }
@@ -322,11 +334,11 @@ json parseDocument(std::string_view body, const RequestLimits& limits) {
     refuse(ProblemKind::MalformedJson, ItemCode::Syntax,
            "The request body holds a NUL byte at offset " + std::to_string(nul) + "; JSON text cannot contain one.", "",
            "not valid JSON: NUL byte at offset " + std::to_string(nul));
-  if (const auto t = doc.is_object() ? doc.find("time") : doc.end(); doc.is_object() && t != doc.end() && t->is_array() &&
-                                                                     t->size() > limits.max_frames)
+  if (const auto t = doc.is_object() ? doc.find("time") : doc.end();
+      doc.is_object() && t != doc.end() && t->is_array() && t->size() > limits.max_frames)
     refuse(ProblemKind::TooManyFrames, ItemCode::TooManyFrames,
-           "The trial has " + std::to_string(t->size()) + " frames; this server computes at most " +
-               std::to_string(limits.max_frames) + " per request (--max-frames). Split the trial into shorter pieces.",
+           "The trial has " + std::to_string(t->size()) + " frames; this server computes at most " + std::to_string(limits.max_frames) +
+               " per request (--max-frames). Split the trial into shorter pieces.",
            "/time", "has " + std::to_string(t->size()) + " frames, above the limit of " + std::to_string(limits.max_frames));
   return doc;
 }

@@ -72,7 +72,8 @@ constexpr std::array<ItemCodeInfo, 21> kItemCodes = {{
     {ItemCode::OutOfRange, "out_of_range",
      "a number outside its allowed range: a coordinate outside the model's range, a speed, torque or time beyond the "
      "plausibility limits, a time step below 1e-6 s, an option or scale factor outside its bounds"},
-    {ItemCode::InvalidValue, "invalid_value", "a value that is not one of those allowed (units.angle, foot_angles, a quantity name, a query parameter)"},
+    {ItemCode::InvalidValue, "invalid_value",
+     "a value that is not one of those allowed (units.angle, foot_angles, a quantity name, a query parameter)"},
     {ItemCode::DuplicateKey, "duplicate_key", "a key repeated in one object (which value was meant is ambiguous)"},
     {ItemCode::NotComputed, "not_computed", "an output that the endpoint does not compute (fiber_length from /geometry)"},
     {ItemCode::Conflict, "conflict",
@@ -117,8 +118,8 @@ Problem makeProblem(ProblemKind kind, std::string detail, std::vector<ProblemIte
 
 Problem problemForStatus(int status, std::string detail) {
   // The statuses cpp-httplib answers by itself, each with its general kind.
-  for (ProblemKind kind : {ProblemKind::BadRequest, ProblemKind::NotFound, ProblemKind::MethodNotAllowed,
-                           ProblemKind::PayloadTooLarge, ProblemKind::UriTooLong})
+  for (ProblemKind kind :
+       {ProblemKind::BadRequest, ProblemKind::NotFound, ProblemKind::MethodNotAllowed, ProblemKind::PayloadTooLarge, ProblemKind::UriTooLong})
     if (problemKindInfo(kind).status == status) return makeProblem(kind, std::move(detail));
   Problem p = makeProblem(ProblemKind::BadRequest, std::move(detail));
   p.status = status;
@@ -127,9 +128,7 @@ Problem problemForStatus(int status, std::string detail) {
   return p;
 }
 
-void ProblemList::add(ItemCode code, std::string pointer, std::string message) {
-  add(ProblemItem{code, std::move(pointer), std::move(message)});
-}
+void ProblemList::add(ItemCode code, std::string pointer, std::string message) { add(ProblemItem{code, std::move(pointer), std::move(message)}); }
 
 void ProblemList::add(ProblemItem item) {
   ++count_;

@@ -15,7 +15,6 @@ namespace {
 
 using namespace decoding;
 
-
 // A series key: a coordinate id, unsuffixed (the right leg) or with OpenSim's _r/_l suffix.
 struct SeriesKey {
   int coord = -1;
@@ -67,8 +66,9 @@ class Decoder {
     }
     bool ok = true;
     if (lengthKnown && v.size() != draft_.frames) {
-      err_.add(ItemCode::LengthMismatch, ptr, "has " + std::to_string(v.size()) + " values but time has " + std::to_string(draft_.frames) +
-                        " (every series needs one value per time entry)");
+      err_.add(ItemCode::LengthMismatch, ptr,
+               "has " + std::to_string(v.size()) + " values but time has " + std::to_string(draft_.frames) +
+                   " (every series needs one value per time entry)");
       ok = false;
     }
     out.clear();
@@ -76,8 +76,7 @@ class Decoder {
     for (std::size_t i = 0; i < v.size(); ++i) {
       const json& x = v[i];
       const bool number = x.is_number();
-      const std::string what = !number ? "must be a number, got " + typeName(x)
-                               : !std::isfinite(x.get<double>()) ? "must be a finite number" : "";
+      const std::string what = !number ? "must be a number, got " + typeName(x) : !std::isfinite(x.get<double>()) ? "must be a finite number" : "";
       if (!what.empty()) {
         err_.add(number ? ItemCode::Overflow : ItemCode::NotANumber, ptr + "/" + std::to_string(i), what);
         ok = false;
@@ -90,8 +89,8 @@ class Decoder {
   }
 
   void topLevelKeys() {
-    static const std::set<std::string> known = {"time", "units", "foot_angles", "coordinates", "speeds", "torques",
-                                                "outputs", "options", "events", "subject"};
+    static const std::set<std::string> known = {"time",    "units",   "foot_angles", "coordinates", "speeds",
+                                                "torques", "outputs", "options",     "events",      "subject"};
     for (auto it = doc_.begin(); it != doc_.end(); ++it)
       if (!known.count(it.key()))
         err_.add(ItemCode::UnknownKey, childPointer("", it.key()),
@@ -107,11 +106,18 @@ class Decoder {
     }
     for (auto it = u->begin(); it != u->end(); ++it) {
       const std::string ptr = childPointer("/units", it.key());
-      if (it.key() != "angle") { err_.add(ItemCode::UnknownKey, ptr, "unknown key; units has only \"angle\" (torques are N m, time s)"); continue; }
+      if (it.key() != "angle") {
+        err_.add(ItemCode::UnknownKey, ptr, "unknown key; units has only \"angle\" (torques are N m, time s)");
+        continue;
+      }
       const std::string a = it.value().is_string() ? it.value().get<std::string>() : "";
-      if (a == "rad") angleScale_ = 1.0;
-      else if (a == "deg") { angleScale_ = kRadPerDeg; draft_.degrees = true; }
-      else err_.add(it.value().is_string() ? ItemCode::InvalidValue : ItemCode::WrongType, ptr, "must be \"rad\" or \"deg\"");
+      if (a == "rad")
+        angleScale_ = 1.0;
+      else if (a == "deg") {
+        angleScale_ = kRadPerDeg;
+        draft_.degrees = true;
+      } else
+        err_.add(it.value().is_string() ? ItemCode::InvalidValue : ItemCode::WrongType, ptr, "must be \"rad\" or \"deg\"");
     }
   }
 
@@ -119,9 +125,13 @@ class Decoder {
     const auto f = doc_.find("foot_angles");
     if (f == doc_.end()) return;
     const std::string a = f->is_string() ? f->get<std::string>() : "";
-    if (a == "joint") draft_.foot_angles = FootAngles::Joint;
-    else if (a == "film") draft_.foot_angles = FootAngles::Film;
-    else err_.add(f->is_string() ? ItemCode::InvalidValue : ItemCode::WrongType, "/foot_angles", "must be \"joint\" (theta6..theta8, the default) or \"film\" (film-plane angles, Eqs. 4.1-4.3)");
+    if (a == "joint")
+      draft_.foot_angles = FootAngles::Joint;
+    else if (a == "film")
+      draft_.foot_angles = FootAngles::Film;
+    else
+      err_.add(f->is_string() ? ItemCode::InvalidValue : ItemCode::WrongType, "/foot_angles",
+               "must be \"joint\" (theta6..theta8, the default) or \"film\" (film-plane angles, Eqs. 4.1-4.3)");
   }
 
   void time() {
@@ -160,15 +170,17 @@ class Decoder {
       const std::string cp = childPointer(ptr, it.key());
       const SeriesKey k = parseSeriesKey(it.key(), ncoords);
       if (k.coord < 0) {
-        err_.add(ItemCode::UnknownKey, cp, "unknown " + std::string(what) + "; expected one of " + keyList(ncoords) +
-                         " (optionally with OpenSim's _r or _l suffix)" +
-                         (std::string(key) == "torques" && parseSeriesKey(it.key(), kNumCoords).coord == kMtpAngle
-                              ? " (the static optimization constrains six coordinates, Section 4.3; the MTP carries no torque)"
-                              : ""));
+        err_.add(ItemCode::UnknownKey, cp,
+                 "unknown " + std::string(what) + "; expected one of " + keyList(ncoords) + " (optionally with OpenSim's _r or _l suffix)" +
+                     (std::string(key) == "torques" && parseSeriesKey(it.key(), kNumCoords).coord == kMtpAngle
+                          ? " (the static optimization constrains six coordinates, Section 4.3; the MTP carries no torque)"
+                          : ""));
         continue;
       }
-      if (k.side) anySuffixed_ = anySuffixed_ ? anySuffixed_ : std::optional<std::string>(cp);
-      else anyUnsuffixed_ = anyUnsuffixed_ ? anyUnsuffixed_ : std::optional<std::string>(cp);
+      if (k.side)
+        anySuffixed_ = anySuffixed_ ? anySuffixed_ : std::optional<std::string>(cp);
+      else
+        anyUnsuffixed_ = anyUnsuffixed_ ? anyUnsuffixed_ : std::optional<std::string>(cp);
       const Side side = k.side.value_or(Side::Right);
       draft_.present[index(side)] = true;
       given[index(side)][k.coord] = true;
@@ -179,8 +191,9 @@ class Decoder {
   // Which sides the request has, and one naming convention for all of its keys.
   void sides() {
     if (anySuffixed_ && anyUnsuffixed_)
-      err_.add(ItemCode::Conflict, *anySuffixed_, "mixes OpenSim's _r/_l names with unsuffixed ones (such as " + anyUnsuffixed_->substr(anyUnsuffixed_->rfind('/') + 1) +
-                                  ", the right leg): use one naming for every coordinate and torque");
+      err_.add(ItemCode::Conflict, *anySuffixed_,
+               "mixes OpenSim's _r/_l names with unsuffixed ones (such as " + anyUnsuffixed_->substr(anyUnsuffixed_->rfind('/') + 1) +
+                   ", the right leg): use one naming for every coordinate and torque");
     draft_.suffixed = anySuffixed_.has_value() && !anyUnsuffixed_;
     if (!draft_.present[0] && !draft_.present[1]) draft_.present[0] = true;  // no series at all: the right leg, all zero
     for (Trial& t : draft_.trials) {
@@ -224,8 +237,10 @@ ModelQuery decodeModelQuery(std::string_view body) {
       decodeSubject(it.value(), r, err);
     } else if (it.key() == "side") {
       const std::string s = it.value().is_string() ? it.value().get<std::string>() : "";
-      if (s == "r" || s == "l") q.side = s == "r" ? Side::Right : Side::Left;
-      else err.add(it.value().is_string() ? ItemCode::InvalidValue : ItemCode::WrongType, "/side", "must be \"r\" or \"l\"");
+      if (s == "r" || s == "l")
+        q.side = s == "r" ? Side::Right : Side::Left;
+      else
+        err.add(it.value().is_string() ? ItemCode::InvalidValue : ItemCode::WrongType, "/side", "must be \"r\" or \"l\"");
     } else {
       err.add(ItemCode::UnknownKey, childPointer("", it.key()), "unknown key; POST /model takes subject and side");
     }

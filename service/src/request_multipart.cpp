@@ -57,10 +57,11 @@ void finishDraft(TrialDraft& d, const RequestLimits& limits, const char* part) {
   d.frames = d.time_s.size();
   d.time_ok = d.frames > 0;  // the readers refuse times that do not increase
   if (d.frames > limits.max_frames)
-    throw RequestError(makeProblem(ProblemKind::TooManyFrames,
-                                   "The trial has " + std::to_string(d.frames) + " frames; this server computes at most " +
-                                       std::to_string(limits.max_frames) + " per request (--max-frames). Split the trial into shorter pieces.",
-                                   {ProblemItem{ItemCode::TooManyFrames, std::string("/") + part, "has " + std::to_string(d.frames) + " rows", part, 0, 0}}));
+    throw RequestError(
+        makeProblem(ProblemKind::TooManyFrames,
+                    "The trial has " + std::to_string(d.frames) + " frames; this server computes at most " + std::to_string(limits.max_frames) +
+                        " per request (--max-frames). Split the trial into shorter pieces.",
+                    {ProblemItem{ItemCode::TooManyFrames, std::string("/") + part, "has " + std::to_string(d.frames) + " rows", part, 0, 0}}));
   for (Trial& t : d.trials) {
     t.time_s = d.time_s;
     t.foot_angles = d.foot_angles;
@@ -174,8 +175,10 @@ Request decodeParts(const Model& model, Endpoint endpoint, const std::vector<Req
   for (const RequestPart& p : parts) {
     if (pre && (p.name == "options" || p.name == "subject"))
       err.add(ItemCode::Conflict, "/" + p.name, "the options were decoded already (decodeOptions): give the trial's parts only");
-    else if (!known.count(p.name)) err.add(ItemCode::UnknownPart, "/" + p.name, "unknown part; a request takes kinematics, kinetics, options, thesis and subject");
-    else if (!byName.emplace(p.name, &p).second) err.add(ItemCode::DuplicatePart, "/" + p.name, "this part is given twice");
+    else if (!known.count(p.name))
+      err.add(ItemCode::UnknownPart, "/" + p.name, "unknown part; a request takes kinematics, kinetics, options, thesis and subject");
+    else if (!byName.emplace(p.name, &p).second)
+      err.add(ItemCode::DuplicatePart, "/" + p.name, "this part is given twice");
   }
   const auto part = [&](const char* name) -> const RequestPart* {
     const auto it = byName.find(name);
@@ -191,10 +194,12 @@ Request decodeParts(const Model& model, Endpoint endpoint, const std::vector<Req
 
   Request r;
   r.endpoint = endpoint;
-  TrialDraft draft = part("thesis") ? draftFromThesis(*part("thesis"), limits)
-                                    : draftFromStorage(*part("kinematics"), part("kinetics"), limits, r.ignored_columns);
-  if (part("thesis")) checkTrial(model, draft, ThesisSeriesNames{}, err);
-  else checkTrial(model, draft, FileSeriesNames{draft.suffixed}, err);
+  TrialDraft draft =
+      part("thesis") ? draftFromThesis(*part("thesis"), limits) : draftFromStorage(*part("kinematics"), part("kinetics"), limits, r.ignored_columns);
+  if (part("thesis"))
+    checkTrial(model, draft, ThesisSeriesNames{}, err);
+  else
+    checkTrial(model, draft, FileSeriesNames{draft.suffixed}, err);
   if (pre) {
     r.outputs = pre->impl_->settings.outputs;
     r.options = pre->impl_->settings.options;

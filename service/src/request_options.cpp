@@ -13,7 +13,8 @@ void outputs(const json& doc_, Request& r_, Errors& err_) {
   const Stage stage = endpointStage(r_.endpoint);
   const auto o = doc_.find("outputs");
   if (o == doc_.end()) {
-    if (r_.endpoint == Endpoint::Forces) r_.outputs = {Quantity::DynamicForce, Quantity::Force, Quantity::Activation};
+    if (r_.endpoint == Endpoint::Forces)
+      r_.outputs = {Quantity::DynamicForce, Quantity::Force, Quantity::Activation};
     else
       for (int q = 0; q < kNumQuantities; ++q)
         if (quantityStage(static_cast<Quantity>(q)) <= stage) r_.outputs.push_back(static_cast<Quantity>(q));
@@ -54,10 +55,16 @@ void criterion(const json& v, const std::string& ptr, Request& r_, Errors& err_)
     const std::string cp = childPointer(ptr, it.key());
     if (it.key() == "type") {
       const std::string t = it.value().is_string() ? it.value().get<std::string>() : "";
-      if (t == "activation") c.type = CriterionType::Activation;
-      else if (t == "stress") c.type = CriterionType::Stress;
-      else if (t == "minmax") c.type = CriterionType::MinMax;
-      else err_.add(it.value().is_string() ? ItemCode::InvalidValue : ItemCode::WrongType, cp, "must be one of \"activation\" (sum (F/F^dyn)^p, the thesis' Eq. 4.39), \"stress\" (sum (F/F_o^M)^p) or \"minmax\" (minimise the largest F/F^dyn)");
+      if (t == "activation")
+        c.type = CriterionType::Activation;
+      else if (t == "stress")
+        c.type = CriterionType::Stress;
+      else if (t == "minmax")
+        c.type = CriterionType::MinMax;
+      else
+        err_.add(it.value().is_string() ? ItemCode::InvalidValue : ItemCode::WrongType, cp,
+                 "must be one of \"activation\" (sum (F/F^dyn)^p, the thesis' Eq. 4.39), \"stress\" (sum (F/F_o^M)^p) or \"minmax\" (minimise the "
+                 "largest F/F^dyn)");
     } else if (it.key() == "exponent") {
       exponentGiven = true;
       constexpr RequestBound b = bounds::kCriterionExponent;
@@ -67,8 +74,10 @@ void criterion(const json& v, const std::string& ptr, Request& r_, Errors& err_)
         continue;
       }
       const double p = it.value().get<double>();
-      if (!b.contains(p)) err_.add(ItemCode::OutOfRange, cp, "must be " + range + " (got " + it.value().dump() + ")");
-      else c.exponent = p;
+      if (!b.contains(p))
+        err_.add(ItemCode::OutOfRange, cp, "must be " + range + " (got " + it.value().dump() + ")");
+      else
+        c.exponent = p;
     } else {
       err_.add(ItemCode::UnknownKey, cp, "unknown key; criterion takes \"type\" and \"exponent\"");
     }
@@ -95,10 +104,13 @@ void reserves(const json& v, const std::string& ptr, Request& r_, Errors& err_) 
       if (!(std::isfinite(t) && b.contains(t)))
         err_.add(it.value().is_number() ? ItemCode::OutOfRange : ItemCode::WrongType, cp,
                  "must be a number from " + boundText(b.min) + " to " + boundText(b.max) + " (N m)");
-      else res.optimal_torque_Nm = t;
+      else
+        res.optimal_torque_Nm = t;
     } else if (it.key() == "enabled") {
-      if (!it.value().is_boolean()) err_.add(ItemCode::WrongType, cp, "must be true or false");
-      else res.enabled = it.value().get<bool>();
+      if (!it.value().is_boolean())
+        err_.add(ItemCode::WrongType, cp, "must be true or false");
+      else
+        res.enabled = it.value().get<bool>();
     } else {
       err_.add(ItemCode::UnknownKey, cp, "unknown key; reserves take \"enabled\" and \"optimal_torque_Nm\"");
     }
@@ -131,9 +143,13 @@ void decodeOptions(const json& o, Request& r_, Errors& err_) {
       criterion(it.value(), ptr, r_, err_);
     } else if (it.key() == "solver") {
       const std::string s = it.value().is_string() ? it.value().get<std::string>() : "";
-      if (s == "dual_newton") r_.options.solver = SolverKind::DualNewton;
-      else if (s == "ipopt") r_.options.solver = SolverKind::Ipopt;
-      else err_.add(it.value().is_string() ? ItemCode::InvalidValue : ItemCode::WrongType, ptr, "must be \"dual_newton\" (default) or \"ipopt\" (reference)");
+      if (s == "dual_newton")
+        r_.options.solver = SolverKind::DualNewton;
+      else if (s == "ipopt")
+        r_.options.solver = SolverKind::Ipopt;
+      else
+        err_.add(it.value().is_string() ? ItemCode::InvalidValue : ItemCode::WrongType, ptr,
+                 "must be \"dual_newton\" (default) or \"ipopt\" (reference)");
     } else if (it.key() == "reserves") {
       reserves(it.value(), ptr, r_, err_);
     } else {
@@ -236,8 +252,10 @@ void decodeSubject(const json& v, Request& r, Errors& err) {
     const json& x = it.value();
     if (it.key() == "scale_set") {
       ++forms;
-      if (!x.is_string()) err.add(ItemCode::WrongType, cp, "must be the text of an OpenSim ScaleSet file");
-      else readScaleSet(x.get<std::string>(), cp, "", s, err);
+      if (!x.is_string())
+        err.add(ItemCode::WrongType, cp, "must be the text of an OpenSim ScaleSet file");
+      else
+        readScaleSet(x.get<std::string>(), cp, "", s, err);
     } else if (it.key() == "scale_factors") {
       ++forms;
       s.form = "scale_factors";
@@ -247,8 +265,7 @@ void decodeSubject(const json& v, Request& r, Errors& err) {
       }
       for (auto f = x.begin(); f != x.end(); ++f) {
         const std::string fp = childPointer(cp, f.key());
-        if (!f.value().is_array() || f.value().size() != 3 || !f.value()[0].is_number() || !f.value()[1].is_number() ||
-            !f.value()[2].is_number()) {
+        if (!f.value().is_array() || f.value().size() != 3 || !f.value()[0].is_number() || !f.value()[1].is_number() || !f.value()[2].is_number()) {
           err.add(ItemCode::WrongType, fp, "must be [sx, sy, sz], three numbers");
           continue;
         }
@@ -273,11 +290,15 @@ void decodeSubject(const json& v, Request& r, Errors& err) {
       if (!(std::isfinite(m) && b.contains(m)))
         err.add(x.is_number() ? ItemCode::OutOfRange : ItemCode::WrongType, cp,
                 "must be a mass in kg, above " + boundText(b.min) + " and at most " + boundText(b.max));
-      else s.mass_kg = m;
+      else
+        s.mass_kg = m;
     } else if (it.key() == "strength") {
       const std::string t = x.is_string() ? x.get<std::string>() : "";
-      if (t != "none" && t != "mass") err.add(x.is_string() ? ItemCode::InvalidValue : ItemCode::WrongType, cp, "must be \"none\" (maximum isometric forces unchanged, OpenSim's default) or \"mass\" (times (mass / 75.16 kg)^(2/3))");
-      else s.strength = t;
+      if (t != "none" && t != "mass")
+        err.add(x.is_string() ? ItemCode::InvalidValue : ItemCode::WrongType, cp,
+                "must be \"none\" (maximum isometric forces unchanged, OpenSim's default) or \"mass\" (times (mass / 75.16 kg)^(2/3))");
+      else
+        s.strength = t;
     } else {
       err.add(ItemCode::UnknownKey, cp, "unknown key; a subject takes one of scale_set, scale_factors, height_m, and mass_kg, strength");
     }

@@ -83,13 +83,15 @@ void writeGaitCycle(JsonWriter& w, const Request& req, const ComputeResult& res)
   }
   if (events) {
     w.key("gait_cycle_percent");
-    perSide(w, req, res, [](const SideResult& side) { return !side.gait_percent.empty(); },
-            [&](const SideResult& side) { w.series(side.gait_percent.size(), [&](std::size_t i) { return side.gait_percent[i]; }); });
+    perSide(
+        w, req, res, [](const SideResult& side) { return !side.gait_percent.empty(); },
+        [&](const SideResult& side) { w.series(side.gait_percent.size(), [&](std::size_t i) { return side.gait_percent[i]; }); });
   }
   if (stance) {
     w.key("stance");
-    perSide(w, req, res, [](const SideResult& side) { return !side.stance.empty(); },
-            [&](const SideResult& side) { w.series(side.stance.size(), [&](std::size_t i) { return static_cast<bool>(side.stance[i]); }); });
+    perSide(
+        w, req, res, [](const SideResult& side) { return !side.stance.empty(); },
+        [&](const SideResult& side) { w.series(side.stance.size(), [&](std::size_t i) { return static_cast<bool>(side.stance[i]); }); });
   }
 }
 
@@ -160,61 +162,64 @@ void writeEmgTiming(JsonWriter& w, const Model& model, const Request& req, const
   for (const SideResult& side : res.sides) any = any || side.emg.has_value();
   if (!any) return;
   w.key("emg_timing");
-  perSide(w, req, res, [](const SideResult& side) { return side.emg.has_value(); }, [&](const SideResult& side) {
-    const EmgConcordance& c = *side.emg;
-    w.object([&] {
-      w.member("source", emg.source);
-      w.member("threshold", c.threshold);
-      w.member("rule", "a muscle is predicted on in a phase when its mean force over the phase's frames exceeds threshold x its peak "
-                       "force over the trial; EMG is on when the on-intervals cover at least half of the phase; concordance is the "
-                       "percentage of agreeing (muscle, phase) cells, phases without frames skipped");
-      w.key("phases");
-      w.beginArray();
-      for (std::size_t k = 0; k < emg.phases.size(); ++k)
+  perSide(
+      w, req, res, [](const SideResult& side) { return side.emg.has_value(); },
+      [&](const SideResult& side) {
+        const EmgConcordance& c = *side.emg;
         w.object([&] {
-          w.member("id", emg.phases[k].id);
-          w.member("name", emg.phases[k].name);
-          w.member("start_percent", emg.phases[k].start_percent);
-          w.member("end_percent", emg.phases[k].end_percent);
-          w.member("frames", static_cast<std::size_t>(c.phase_frames[k]));
-        });
-      w.endArray();
-      w.key("muscles");
-      w.object([&] {
-        for (const EmgMuscle& em : c.muscles) {
-          w.key(sideKeyed(model.muscles[em.muscle].id, side.side, req.suffixed));
-          w.object([&] {
-            w.key("on_intervals_percent");
-            w.arrayOf(*em.on, [&](const std::array<double, 2>& iv) { w.arrayOf(iv, [&](double v) { w.value(v); }); });
-            w.member("peak_force_N", em.peak_N);
-            w.key("phases");
+          w.member("source", emg.source);
+          w.member("threshold", c.threshold);
+          w.member("rule",
+                   "a muscle is predicted on in a phase when its mean force over the phase's frames exceeds threshold x its peak "
+                   "force over the trial; EMG is on when the on-intervals cover at least half of the phase; concordance is the "
+                   "percentage of agreeing (muscle, phase) cells, phases without frames skipped");
+          w.key("phases");
+          w.beginArray();
+          for (std::size_t k = 0; k < emg.phases.size(); ++k)
             w.object([&] {
-              for (std::size_t k = 0; k < emg.phases.size(); ++k) {
-                w.key(emg.phases[k].id);
-                if (!em.cells[k]) {
-                  w.beginObject();
-                  w.member("skipped", true);
-                  w.endObject();
-                  continue;
-                }
-                w.object([&] {
-                  w.member("predicted", em.cells[k]->predicted);
-                  w.member("emg", em.cells[k]->emg);
-                  w.member("agree", em.cells[k]->agree());
-                });
-              }
+              w.member("id", emg.phases[k].id);
+              w.member("name", emg.phases[k].name);
+              w.member("start_percent", emg.phases[k].start_percent);
+              w.member("end_percent", emg.phases[k].end_percent);
+              w.member("frames", static_cast<std::size_t>(c.phase_frames[k]));
             });
-            w.member("agree", static_cast<std::size_t>(em.agree));
-            w.member("cells", static_cast<std::size_t>(em.total));
-            w.member("concordance_percent", em.concordancePercent());
+          w.endArray();
+          w.key("muscles");
+          w.object([&] {
+            for (const EmgMuscle& em : c.muscles) {
+              w.key(sideKeyed(model.muscles[em.muscle].id, side.side, req.suffixed));
+              w.object([&] {
+                w.key("on_intervals_percent");
+                w.arrayOf(*em.on, [&](const std::array<double, 2>& iv) { w.arrayOf(iv, [&](double v) { w.value(v); }); });
+                w.member("peak_force_N", em.peak_N);
+                w.key("phases");
+                w.object([&] {
+                  for (std::size_t k = 0; k < emg.phases.size(); ++k) {
+                    w.key(emg.phases[k].id);
+                    if (!em.cells[k]) {
+                      w.beginObject();
+                      w.member("skipped", true);
+                      w.endObject();
+                      continue;
+                    }
+                    w.object([&] {
+                      w.member("predicted", em.cells[k]->predicted);
+                      w.member("emg", em.cells[k]->emg);
+                      w.member("agree", em.cells[k]->agree());
+                    });
+                  }
+                });
+                w.member("agree", static_cast<std::size_t>(em.agree));
+                w.member("cells", static_cast<std::size_t>(em.total));
+                w.member("concordance_percent", em.concordancePercent());
+              });
+            }
           });
-        }
+          w.member("agree", static_cast<std::size_t>(c.agree));
+          w.member("cells", static_cast<std::size_t>(c.total));
+          w.member("concordance_percent", c.concordancePercent());
+        });
       });
-      w.member("agree", static_cast<std::size_t>(c.agree));
-      w.member("cells", static_cast<std::size_t>(c.total));
-      w.member("concordance_percent", c.concordancePercent());
-    });
-  });
 }
 
 void writeWarnings(JsonWriter& w, const std::vector<Warning>& warnings) {
@@ -239,8 +244,7 @@ void writeWarnings(JsonWriter& w, const std::vector<Warning>& warnings) {
 
 }  // namespace
 
-void writeResponse(const Model& model, const Request& req, const ComputeResult& res, const ResponseSink& sink,
-                   const Provenance* provenance) {
+void writeResponse(const Model& model, const Request& req, const ComputeResult& res, const ResponseSink& sink, const Provenance* provenance) {
   JsonWriter w(sink);
   w.beginObject();
   w.member("endpoint", endpointPath(req.endpoint));
@@ -261,8 +265,10 @@ void writeResponse(const Model& model, const Request& req, const ComputeResult& 
   for (const SideResult& side : res.sides) events = events || !side.gait_percent.empty();
   writeGaitCycle(w, req, res);
   writeUnits(w, req, events);
-  writeJointSeries(w, "coordinates", req, res, [](const FrameCoordinates& f, std::size_t c) { return f.q_rad[c]; }, &SideResult::patella_rad);
-  writeJointSeries(w, "speeds", req, res, [](const FrameCoordinates& f, std::size_t c) { return f.qdot_rad_s[c]; }, &SideResult::patella_rad_s);
+  writeJointSeries(
+      w, "coordinates", req, res, [](const FrameCoordinates& f, std::size_t c) { return f.q_rad[c]; }, &SideResult::patella_rad);
+  writeJointSeries(
+      w, "speeds", req, res, [](const FrameCoordinates& f, std::size_t c) { return f.qdot_rad_s[c]; }, &SideResult::patella_rad_s);
   writeSpeedsDerived(w, req, res);
   writeMuscles(w, model, req, res);
   w.key("frames");

@@ -15,11 +15,11 @@ struct SegmentName {
   Body body;
 };
 constexpr std::array<SegmentName, 6> kSegments = {{{"femur", Body::Femur},
-                                                    {"tibia", Body::Tibia},
-                                                    {"patella", Body::Patella},
-                                                    {"talus", Body::Talus},
-                                                    {"calcn", Body::Calcaneus},
-                                                    {"toes", Body::Toes}}};
+                                                   {"tibia", Body::Tibia},
+                                                   {"patella", Body::Patella},
+                                                   {"talus", Body::Talus},
+                                                   {"calcn", Body::Calcaneus},
+                                                   {"toes", Body::Toes}}};
 
 }  // namespace
 
@@ -70,8 +70,9 @@ void readScaleSet(std::string_view xml, const std::string& pointer, const std::s
     ProblemList local;
     setSegmentFactors(s, e.segment, f, pointer, local);
     if (local.any())
-      fail(e.line, "a scale factor of " + e.segment + " is not a positive finite number in [" + boundText(kMinScaleFactor) + ", " +
-                       boundText(kMaxScaleFactor) + "]",
+      fail(e.line,
+           "a scale factor of " + e.segment + " is not a positive finite number in [" + boundText(kMinScaleFactor) + ", " +
+               boundText(kMaxScaleFactor) + "]",
            ItemCode::OutOfRange);
   }
 }

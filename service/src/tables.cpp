@@ -17,8 +17,9 @@ TableChoice parseTableChoice(Endpoint endpoint, const TableParameters& in, const
     badTableParameter(names, parameter, message, code);
   };
   TableChoice t;
-  const std::string qname = !in.quantity.empty() ? std::string(in.quantity)
-                            : endpoint == Endpoint::Forces ? "force" : (endpoint == Endpoint::Geometry ? "mt_length" : "static_force");
+  const std::string qname = !in.quantity.empty()           ? std::string(in.quantity)
+                            : endpoint == Endpoint::Forces ? "force"
+                                                           : (endpoint == Endpoint::Geometry ? "mt_length" : "static_force");
   const auto q = quantityFromName(qname);
   if (!q) bad("quantity", "unknown quantity \"" + qname + "\"");
   if (quantityStage(*q) > endpointStage(endpoint))
@@ -30,8 +31,7 @@ TableChoice parseTableChoice(Endpoint endpoint, const TableParameters& in, const
     if (!c) bad("coordinate", "moment_arms needs " + names.ask("coordinate") + " one of the model's coordinates");
     t.component = *c;
   } else if (*q == Quantity::MomentVectors) {
-    const auto it = std::find_if(kMomentComponents.begin(), kMomentComponents.end(),
-                                 [&](const MomentComponent& m) { return m.key == in.component; });
+    const auto it = std::find_if(kMomentComponents.begin(), kMomentComponents.end(), [&](const MomentComponent& m) { return m.key == in.component; });
     if (it == kMomentComponents.end())
       bad("component", "moment_vectors needs " + names.ask("component") + " hip_x, hip_y, hip_z, knee_z, ankle_z or subtalar_x");
     t.component = static_cast<int>(it - kMomentComponents.begin());

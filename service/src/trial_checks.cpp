@@ -17,8 +17,8 @@ constexpr double kMaxAbsTime_s = 1e6;
 constexpr double kMinTimeStep_s = 1e-6;
 
 template <std::size_t N>
-void limit(const std::array<std::vector<double>, N>& series, SeriesBlock block, Side side, const SeriesNamer& names,
-           double maxAbs, const char* unit, ProblemList& problems) {
+void limit(const std::array<std::vector<double>, N>& series, SeriesBlock block, Side side, const SeriesNamer& names, double maxAbs, const char* unit,
+           ProblemList& problems) {
   for (std::size_t c = 0; c < N; ++c)
     for (std::size_t i = 0; i < series[c].size(); ++i)
       if (std::abs(series[c][i]) > maxAbs) {

@@ -50,8 +50,7 @@ void WorkerPool::counted(const std::function<void()>& work) {
   busy_.fetch_add(1, std::memory_order_relaxed);
   const auto t0 = std::chrono::steady_clock::now();
   work();  // parallelFor's chunks catch their own exceptions
-  busy_ns_.fetch_add(static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                                    std::chrono::steady_clock::now() - t0).count()),
+  busy_ns_.fetch_add(static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count()),
                      std::memory_order_relaxed);
   busy_.fetch_sub(1, std::memory_order_relaxed);
 }

@@ -52,7 +52,8 @@ TEST(CommandLine, TablesAreNegotiatedAsTheServerDoes) {
   EXPECT_EQ(c.table.component, 3);  // knee_angle
   c = parse({"muscle-state", "--trial", "t.json", "--format", "sto"}).config;
   EXPECT_EQ(c.table.quantity, service::Quantity::StaticForce);  // the endpoint's default
-  EXPECT_EQ(refusal({"geometry", "--trial", "t.json", "--format", "csv", "--quantity", "force"}), "--quantity: \"force\" is not computed by /geometry");
+  EXPECT_EQ(refusal({"geometry", "--trial", "t.json", "--format", "csv", "--quantity", "force"}),
+            "--quantity: \"force\" is not computed by /geometry");
   EXPECT_EQ(refusal({"forces", "--trial", "t.json", "--format", "csv", "--quantity", "moment_vectors"}),
             "--component: moment_vectors needs --component hip_x, hip_y, hip_z, knee_z, ankle_z or subtalar_x");
   EXPECT_EQ(refusal({"forces", "--trial", "t.json", "--quantity", "force"}), "--quantity applies to --format csv and sto only");
@@ -84,7 +85,8 @@ TEST(CommandLine, BadCommandLinesAreRefusedWithTheirReason) {
   EXPECT_EQ(refusal({"forces", "--trial"}), "--trial needs a value (FILE)");
   EXPECT_EQ(refusal({"forces", "--trial", "t.json", "--jobs", "0"}), "--jobs: bad value \"0\": must be a whole number from 1 to 256");
   EXPECT_EQ(refusal({"forces", "--trial", "t.json", "--exponent", "2x"}), "--exponent: bad value \"2x\": not a finite number");
-  EXPECT_EQ(refusal({"forces", "--trial", "t.json", "--heel-strike", "0.1,,2"}), "--heel-strike: bad value \"0.1,,2\": an empty item in a comma-separated list");
+  EXPECT_EQ(refusal({"forces", "--trial", "t.json", "--heel-strike", "0.1,,2"}),
+            "--heel-strike: bad value \"0.1,,2\": an empty item in a comma-separated list");
   EXPECT_EQ(refusal({"forces", "--trial", "t.json", "--reserves=yes"}), "--reserves takes no value");
   EXPECT_EQ(refusal({"forces", "--format", "thesis", "--trial", "t.json"}), "--format thesis writes a folder per trial: give --out DIR");
   EXPECT_EQ(refusal({"forces", "--trial", "t.json", "--format", "csv", "--outputs", "force"}),

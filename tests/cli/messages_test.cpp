@@ -11,21 +11,26 @@ TEST(Messages, AFileProblemNamesTheFileThePartTheLineTheColumnAndThePointer) {
   t.name = "walk";
   t.kinematics = "in/walk_ik.mot";
   t.kinetics = "in/walk_id.sto";
-  service::Problem p = service::makeProblem(service::ProblemKind::InvalidTrial, "The trial is not valid",
-                                          {{service::ItemCode::FileFormat, "/kinetics", "line 9, column 4: \"abc\" is not a number", "kinetics", 9, 4},
-                                           {service::ItemCode::OutOfRange, "/kinematics/knee_angle_r", "row 3: outside the model's range"}});
-  EXPECT_EQ(problemLines(p, t), (std::vector<std::string>{
-                                    "walk: error: in/walk_id.sto: line 9, column 4: \"abc\" is not a number (part kinetics, line 9, column 4, pointer /kinetics)",
-                                    "walk: error: in/walk_ik.mot: /kinematics/knee_angle_r: row 3: outside the model's range"}));
+  service::Problem p =
+      service::makeProblem(service::ProblemKind::InvalidTrial, "The trial is not valid",
+                           {{service::ItemCode::FileFormat, "/kinetics", "line 9, column 4: \"abc\" is not a number", "kinetics", 9, 4},
+                            {service::ItemCode::OutOfRange, "/kinematics/knee_angle_r", "row 3: outside the model's range"}});
+  EXPECT_EQ(problemLines(p, t),
+            (std::vector<std::string>{
+                "walk: error: in/walk_id.sto: line 9, column 4: \"abc\" is not a number (part kinetics, line 9, column 4, pointer /kinetics)",
+                "walk: error: in/walk_ik.mot: /kinematics/knee_angle_r: row 3: outside the model's range"}));
   TrialSource j;
   j.name = "trial";
   j.json = "trial.json";
-  p = service::makeProblem(service::ProblemKind::InvalidTrial, "", {{service::ItemCode::NotANumber, "/coordinates/knee_angle/17", "must be a number"}});
+  p = service::makeProblem(service::ProblemKind::InvalidTrial, "",
+                           {{service::ItemCode::NotANumber, "/coordinates/knee_angle/17", "must be a number"}});
   EXPECT_EQ(problemLines(p, j).front(), "trial: error: trial.json: /coordinates/knee_angle/17: must be a number");
   TrialSource k;
   k.name = "walk";
   k.kinematics = "in/walk_ik.mot";  // no kinetics: the problem is the trial's
-  p = service::makeProblem(service::ProblemKind::InvalidTrial, "", {{service::ItemCode::Missing, "/kinetics", "missing: /forces needs kinetics"}, {service::ItemCode::InvalidValue, "/options/solver", "must be"}});
+  p = service::makeProblem(service::ProblemKind::InvalidTrial, "",
+                           {{service::ItemCode::Missing, "/kinetics", "missing: /forces needs kinetics"},
+                            {service::ItemCode::InvalidValue, "/options/solver", "must be"}});
   EXPECT_EQ(problemLines(p, k), (std::vector<std::string>{"walk: error: in/walk_ik.mot: /kinetics: missing: /forces needs kinetics",
                                                           "walk: error: options: /options/solver: must be"}));
   p = service::makeProblem(service::ProblemKind::TooManyFrames, "too many frames");

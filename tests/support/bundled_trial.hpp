@@ -29,8 +29,7 @@ inline Trial bundledTrial() {
     const std::string id(kCoordIds[static_cast<std::size_t>(c)]);
     if (j["coordinates"].contains(id)) t.coordinates_rad[static_cast<std::size_t>(c)] = j["coordinates"][id].get<std::vector<double>>();
     if (j["speeds"].contains(id)) t.speeds_rad_s[static_cast<std::size_t>(c)] = j["speeds"][id].get<std::vector<double>>();
-    if (c < kNumTorqueCoords && j["torques"].contains(id))
-      t.torques_Nm[static_cast<std::size_t>(c)] = j["torques"][id].get<std::vector<double>>();
+    if (c < kNumTorqueCoords && j["torques"].contains(id)) t.torques_Nm[static_cast<std::size_t>(c)] = j["torques"][id].get<std::vector<double>>();
   }
   return t;
 }

@@ -18,7 +18,7 @@ struct EigenAssertFailure : std::logic_error {
 }
 }  // namespace lemmm::test
 
-#define eigen_assert(x)                                    \
-  do {                                                     \
-    if (!(x)) ::lemmm::test::eigenAssertFailed(#x);        \
+#define eigen_assert(x)                             \
+  do {                                              \
+    if (!(x)) ::lemmm::test::eigenAssertFailed(#x); \
   } while (false)

@@ -8,7 +8,6 @@
 
 namespace lemmm::service::requests {
 
-
 // Three frames, two coordinates, two torques.
 inline nlohmann::json smallTrial() {
   return nlohmann::json::parse(R"({"time": [0.0, 0.01, 0.02],

@@ -20,7 +20,6 @@ inline const Model& bundledModel() {
   return *m;
 }
 
-
 // A smooth trajectory through the bundled trial: natural cubic splines through each joint-convention
 // coordinate (film angles converted first), with their analytic derivatives as speeds, so that finite
 // differences along it can be compared with the analytic velocities.
@@ -94,8 +93,7 @@ inline FrameCoordinates randomPose(std::mt19937_64& rng, const Model& m, double 
       for (const auto& p : mu.path)
         if (p.active) {
           const double k = f.q_rad[kKneeAngle];
-          nearSwitch = nearSwitch || std::abs(k - p.active->min_rad) < switch_margin ||
-                       std::abs(k - p.active->max_rad) < switch_margin;
+          nearSwitch = nearSwitch || std::abs(k - p.active->min_rad) < switch_margin || std::abs(k - p.active->max_rad) < switch_margin;
         }
     if (!nearSwitch) return f;
   }

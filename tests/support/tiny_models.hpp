@@ -63,7 +63,8 @@ inline std::string tinyModelJson(int muscles = 3) {
     "tendon_force_strain": {"x_strain": [0.0, 0.01, 0.033], "y_norm_force": [0.0, 0.1, 1.0]}},
   "musculotendon": {"tendon_stiffness_numerator": 37.5, "max_shortening_velocity_per_s": 10.0,
                     "slack_fiber_length_norm": 0.4, "overstretch_fiber_length_norm": 1.6, "tendon_strain_warning": 0.1},
-  "muscles": [)" + list + "]}";
+  "muscles": [)" +
+         list + "]}";
 }
 
 inline std::shared_ptr<const Model> tinyModel(int muscles = 3) { return parseModel(tinyModelJson(muscles), "<tiny>"); }

@@ -11,9 +11,8 @@
 namespace lemmm::test {
 
 // min sum_j c_j |x_j|^p  s.t.  A x = b,  l <= x <= u; rows of A given as lists.
-inline detail::SepProblem sepProblem(double p, std::initializer_list<std::initializer_list<double>> rows,
-                                     std::initializer_list<double> b, std::initializer_list<double> c,
-                                     std::initializer_list<double> l, std::initializer_list<double> u) {
+inline detail::SepProblem sepProblem(double p, std::initializer_list<std::initializer_list<double>> rows, std::initializer_list<double> b,
+                                     std::initializer_list<double> c, std::initializer_list<double> l, std::initializer_list<double> u) {
   detail::SepProblem P;
   P.p = p;
   P.m = static_cast<Eigen::Index>(rows.size());

@@ -99,8 +99,7 @@ TEST(Geometry, ShorteningVelocityMatchesLengthChangesAlongTheResampledTrial) {
   Data g(m), gp(m), gm(m);
   const double dt = 2e-6;
   int compared = 0;
-  test::forEachResampledSample(m, traj, 0.0013, dt, [&](double t, const FrameCoordinates& f, const FrameCoordinates& fp,
-                                                      const FrameCoordinates& fm) {
+  test::forEachResampledSample(m, traj, 0.0013, dt, [&](double t, const FrameCoordinates& f, const FrameCoordinates& fp, const FrameCoordinates& fm) {
     computeGeometry(m, g, f);
     computeGeometry(m, gp, fp);
     computeGeometry(m, gm, fm);
@@ -161,49 +160,82 @@ struct Action {
   const char* text;
 };
 constexpr Action kActions[] = {
-    {"glut_med1", kHipAdduction, -1, "abducts"}, {"glut_med1", kHipRotation, +1, "medially rotates"},
-    {"glut_med2", kHipAdduction, -1, "abducts"}, {"glut_med2", kHipRotation, +1, "medially rotates"},
-    {"glut_med3", kHipAdduction, -1, "abducts"}, {"glut_med3", kHipRotation, +1, "medially rotates"},
-    {"glut_min1", kHipAdduction, -1, "abducts"}, {"glut_min1", kHipRotation, +1, "medially rotates"},
-    {"glut_min2", kHipAdduction, -1, "abducts"}, {"glut_min2", kHipRotation, +1, "medially rotates"},
-    {"glut_min3", kHipAdduction, -1, "abducts"}, {"glut_min3", kHipRotation, +1, "medially rotates"},
-    {"glut_max1", kHipFlexion, -1, "extends"},   {"glut_max1", kHipRotation, -1, "laterally rotates"},
-    {"glut_max2", kHipFlexion, -1, "extends"},   {"glut_max2", kHipRotation, -1, "laterally rotates"},
-    {"glut_max3", kHipFlexion, -1, "extends"},   {"glut_max3", kHipRotation, -1, "laterally rotates"},
-    {"add_mag1", kHipAdduction, +1, "adducts"},  {"add_mag2", kHipAdduction, +1, "adducts"},
+    {"glut_med1", kHipAdduction, -1, "abducts"},
+    {"glut_med1", kHipRotation, +1, "medially rotates"},
+    {"glut_med2", kHipAdduction, -1, "abducts"},
+    {"glut_med2", kHipRotation, +1, "medially rotates"},
+    {"glut_med3", kHipAdduction, -1, "abducts"},
+    {"glut_med3", kHipRotation, +1, "medially rotates"},
+    {"glut_min1", kHipAdduction, -1, "abducts"},
+    {"glut_min1", kHipRotation, +1, "medially rotates"},
+    {"glut_min2", kHipAdduction, -1, "abducts"},
+    {"glut_min2", kHipRotation, +1, "medially rotates"},
+    {"glut_min3", kHipAdduction, -1, "abducts"},
+    {"glut_min3", kHipRotation, +1, "medially rotates"},
+    {"glut_max1", kHipFlexion, -1, "extends"},
+    {"glut_max1", kHipRotation, -1, "laterally rotates"},
+    {"glut_max2", kHipFlexion, -1, "extends"},
+    {"glut_max2", kHipRotation, -1, "laterally rotates"},
+    {"glut_max3", kHipFlexion, -1, "extends"},
+    {"glut_max3", kHipRotation, -1, "laterally rotates"},
+    {"add_mag1", kHipAdduction, +1, "adducts"},
+    {"add_mag2", kHipAdduction, +1, "adducts"},
     {"add_mag3", kHipAdduction, +1, "adducts"},
-    {"add_long", kHipAdduction, +1, "adducts"},  {"add_long", kHipFlexion, +1, "flexes"},
+    {"add_long", kHipAdduction, +1, "adducts"},
+    {"add_long", kHipFlexion, +1, "flexes"},
     {"add_long", kHipRotation, +1, "medially rotates"},
     {"add_brev", kHipAdduction, +1, "adducts"},
-    {"pect", kHipFlexion, +1, "flexes"},         {"pect", kHipAdduction, +1, "adducts"},
+    {"pect", kHipFlexion, +1, "flexes"},
+    {"pect", kHipAdduction, +1, "adducts"},
     {"pect", kHipRotation, +1, "medially rotates"},
-    {"iliacus", kHipFlexion, +1, "flexes"},      {"psoas", kHipFlexion, +1, "flexes"},
-    {"quad_fem", kHipAdduction, +1, "adducts"},  {"quad_fem", kHipRotation, -1, "rotates laterally"},
+    {"iliacus", kHipFlexion, +1, "flexes"},
+    {"psoas", kHipFlexion, +1, "flexes"},
+    {"quad_fem", kHipAdduction, +1, "adducts"},
+    {"quad_fem", kHipRotation, -1, "rotates laterally"},
     {"gem", kHipRotation, -1, "rotates laterally"},
-    {"peri", kHipRotation, -1, "laterally rotates"}, {"peri", kHipAdduction, +1, "adducts"},
-    {"rect_fem", kKneeAngle, +1, "extends the lower leg"}, {"rect_fem", kHipFlexion, +1, "flexes the thigh"},
-    {"semimem", kKneeAngle, -1, "flexes the lower leg"}, {"semimem", kHipFlexion, -1, "extends the thigh"},
-    {"semimem", kHipAdduction, +1, "adducts the thigh"}, {"semimem", kHipRotation, +1, "medially rotates the thigh"},
-    {"semiten", kKneeAngle, -1, "flexes the lower leg"}, {"semiten", kHipFlexion, -1, "extends the thigh"},
-    {"semiten", kHipAdduction, +1, "adducts the thigh"}, {"semiten", kHipRotation, +1, "medially rotates the thigh"},
-    {"bifemlh", kKneeAngle, -1, "flexes the lower leg"}, {"bifemlh", kHipFlexion, -1, "extends the thigh"},
+    {"peri", kHipRotation, -1, "laterally rotates"},
+    {"peri", kHipAdduction, +1, "adducts"},
+    {"rect_fem", kKneeAngle, +1, "extends the lower leg"},
+    {"rect_fem", kHipFlexion, +1, "flexes the thigh"},
+    {"semimem", kKneeAngle, -1, "flexes the lower leg"},
+    {"semimem", kHipFlexion, -1, "extends the thigh"},
+    {"semimem", kHipAdduction, +1, "adducts the thigh"},
+    {"semimem", kHipRotation, +1, "medially rotates the thigh"},
+    {"semiten", kKneeAngle, -1, "flexes the lower leg"},
+    {"semiten", kHipFlexion, -1, "extends the thigh"},
+    {"semiten", kHipAdduction, +1, "adducts the thigh"},
+    {"semiten", kHipRotation, +1, "medially rotates the thigh"},
+    {"bifemlh", kKneeAngle, -1, "flexes the lower leg"},
+    {"bifemlh", kHipFlexion, -1, "extends the thigh"},
     {"bifemlh", kHipAdduction, +1, "adducts the thigh"},
-    {"grac", kKneeAngle, -1, "flexes the lower leg"}, {"grac", kHipAdduction, +1, "adducts the thigh"},
-    {"sar", kKneeAngle, -1, "flexes the lower leg"}, {"sar", kHipFlexion, +1, "flexes the thigh"},
+    {"grac", kKneeAngle, -1, "flexes the lower leg"},
+    {"grac", kHipAdduction, +1, "adducts the thigh"},
+    {"sar", kKneeAngle, -1, "flexes the lower leg"},
+    {"sar", kHipFlexion, +1, "flexes the thigh"},
     {"sar", kHipRotation, -1, "laterally rotates the thigh"},
-    {"tfl", kHipFlexion, +1, "flexes"}, {"tfl", kHipAdduction, -1, "abducts"}, {"tfl", kHipRotation, +1, "medially rotates"},
-    {"vas_med", kKneeAngle, +1, "extends"}, {"vas_int", kKneeAngle, +1, "extends"}, {"vas_lat", kKneeAngle, +1, "extends"},
+    {"tfl", kHipFlexion, +1, "flexes"},
+    {"tfl", kHipAdduction, -1, "abducts"},
+    {"tfl", kHipRotation, +1, "medially rotates"},
+    {"vas_med", kKneeAngle, +1, "extends"},
+    {"vas_int", kKneeAngle, +1, "extends"},
+    {"vas_lat", kKneeAngle, +1, "extends"},
     {"bifemsh", kKneeAngle, -1, "flexes"},
-    {"med_gas", kKneeAngle, -1, "flexes leg"}, {"med_gas", kAnkleAngle, -1, "plantar flexes"},
-    {"lat_gas", kKneeAngle, -1, "flexes leg"}, {"lat_gas", kAnkleAngle, -1, "plantar flexes"},
+    {"med_gas", kKneeAngle, -1, "flexes leg"},
+    {"med_gas", kAnkleAngle, -1, "plantar flexes"},
+    {"lat_gas", kKneeAngle, -1, "flexes leg"},
+    {"lat_gas", kAnkleAngle, -1, "plantar flexes"},
     {"soleus", kAnkleAngle, -1, "plantar flexes"},
     {"tib_post", kSubtalarAngle, +1, "inverts"},
-    {"flex_dig", kMtpAngle, -1, "flexes toes"}, {"flex_hal", kMtpAngle, -1, "flexes the big toe"},
+    {"flex_dig", kMtpAngle, -1, "flexes toes"},
+    {"flex_hal", kMtpAngle, -1, "flexes the big toe"},
     {"per_brev", kSubtalarAngle, -1, "everts"},
-    {"per_long", kSubtalarAngle, -1, "everts"}, {"per_long", kAnkleAngle, -1, "plantar flexes"},
+    {"per_long", kSubtalarAngle, -1, "everts"},
+    {"per_long", kAnkleAngle, -1, "plantar flexes"},
     {"tib_ant", kAnkleAngle, +1, "dorsiflexes"},
-    {"per_tert", kSubtalarAngle, -1, "everts"}, {"per_tert", kAnkleAngle, +1, "dorsiflexes"},
-    {"ext_dig", kMtpAngle, +1, "extends toes"}, {"ext_hal", kMtpAngle, +1, "extends the big toe"},
+    {"per_tert", kSubtalarAngle, -1, "everts"},
+    {"per_tert", kAnkleAngle, +1, "dorsiflexes"},
+    {"ext_dig", kMtpAngle, +1, "extends toes"},
+    {"ext_hal", kMtpAngle, +1, "extends the big toe"},
 };
 
 // Where Delp's geometry disagrees with the textbook description, with the measured moment arm (m) at the
@@ -212,7 +244,7 @@ constexpr Action kActions[] = {
 struct Exception {
   const char* muscle;
   int coord;
-  double neutral_m;    // NaN: the description holds at this pose
+  double neutral_m;  // NaN: the description holds at this pose
   double knee60_m;
   const char* reason;
 };
@@ -220,17 +252,13 @@ constexpr double kNo = std::numeric_limits<double>::quiet_NaN();
 constexpr Exception kExceptions[] = {
     {"glut_med2", kHipRotation, -0.00730, -0.00730,
      "middle compartment lies behind the rotation axis in Delp's geometry: external rotator (gait2392: -0.0073 m)"},
-    {"glut_med3", kHipRotation, -0.02966, -0.02966,
-     "posterior compartment rotates the hip externally in this geometry (gait2392: -0.0297 m)"},
-    {"glut_min3", kHipRotation, -0.00777, -0.00777,
-     "posterior compartment rotates the hip externally in this geometry (gait2392: -0.0078 m)"},
-    {"peri", kHipAdduction, -0.01978, -0.01978,
-     "piriformis abducts at a neutral hip; it adducts only in flexion (gait2392: -0.0198 m)"},
+    {"glut_med3", kHipRotation, -0.02966, -0.02966, "posterior compartment rotates the hip externally in this geometry (gait2392: -0.0297 m)"},
+    {"glut_min3", kHipRotation, -0.00777, -0.00777, "posterior compartment rotates the hip externally in this geometry (gait2392: -0.0078 m)"},
+    {"peri", kHipAdduction, -0.01978, -0.01978, "piriformis abducts at a neutral hip; it adducts only in flexion (gait2392: -0.0198 m)"},
     {"semiten", kHipRotation, -0.00019, -0.00160,
      "rotation arm below 2 mm either way: Delp's points put the line just lateral of the axis; gait2392's "
      "revised hamstring points give +0.0005 m"},
-    {"sar", kKneeAngle, +0.00037, kNo,
-     "sartorius runs almost through the knee's axis at full extension (0.4 mm); it flexes from about 5 deg on"},
+    {"sar", kKneeAngle, +0.00037, kNo, "sartorius runs almost through the knee's axis at full extension (0.4 mm); it flexes from about 5 deg on"},
 };
 
 TEST(Geometry, PrimaryActionsHaveTheSignsOfSection34) {
@@ -252,8 +280,8 @@ TEST(Geometry, PrimaryActionsHaveTheSignsOfSection34) {
         EXPECT_NEAR(r, expected, 5e-6) << a.muscle << " " << kCoordIds[static_cast<std::size_t>(a.coord)] << ": " << ex->reason;
         EXPECT_LT(r * a.sign, 0.0) << "exception no longer needed: " << a.muscle;
       } else {
-        EXPECT_GT(r * a.sign, 0.0) << a.muscle << " " << a.text << " (" << kCoordIds[static_cast<std::size_t>(a.coord)]
-                                   << " moment arm " << r << " m at knee " << knee << " rad)";
+        EXPECT_GT(r * a.sign, 0.0) << a.muscle << " " << a.text << " (" << kCoordIds[static_cast<std::size_t>(a.coord)] << " moment arm " << r
+                                   << " m at knee " << knee << " rad)";
       }
     }
   }
@@ -273,9 +301,8 @@ struct WrapSwitch {
   double bound_m;
 };
 constexpr WrapSwitch kSwitches[] = {
-    {"rect_fem", -1.46, 2e-4}, {"vas_med", -1.21, 2e-4}, {"vas_med", -1.78, 2e-4}, {"vas_int", -1.42, 2e-4},
-    {"vas_lat", -1.21, 2e-4},  {"vas_lat", -1.92, 2e-4}, {"med_gas", -0.77, 2e-4}, {"lat_gas", -0.77, 2e-4},
-    {"med_gas", 0.10, 5e-3},   {"lat_gas", 0.10, 5e-3},
+    {"rect_fem", -1.46, 2e-4}, {"vas_med", -1.21, 2e-4}, {"vas_med", -1.78, 2e-4}, {"vas_int", -1.42, 2e-4}, {"vas_lat", -1.21, 2e-4},
+    {"vas_lat", -1.92, 2e-4},  {"med_gas", -0.77, 2e-4}, {"lat_gas", -0.77, 2e-4}, {"med_gas", 0.10, 5e-3},  {"lat_gas", 0.10, 5e-3},
 };
 
 TEST(Geometry, WrapSwitchJumpsStayBelowTheirBounds) {

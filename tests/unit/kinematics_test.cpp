@@ -11,8 +11,8 @@ Vec3 vee(const Mat3& W) { return Vec3(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1,
 
 TEST(KneeSplines, PassThroughTheirControlPoints) {
   const Model& m = test::bundledModel();
-  for (const NaturalCubicSpline* s : {&m.knee.femur_tibia_x, &m.knee.femur_tibia_y, &m.knee.tibia_patella_x,
-                                      &m.knee.tibia_patella_y, &m.knee.tibia_patella_rz}) {
+  for (const NaturalCubicSpline* s :
+       {&m.knee.femur_tibia_x, &m.knee.femur_tibia_y, &m.knee.tibia_patella_x, &m.knee.tibia_patella_y, &m.knee.tibia_patella_rz}) {
     for (std::size_t i = 0; i < s->knots().size(); ++i) EXPECT_NEAR(s->value(s->knots()[i]), s->values()[i], 1e-15);
   }
 }
@@ -34,8 +34,8 @@ TEST(Shifters, HipShifterIsTheThreeOneTwoSequence) {
     for (double t2 : {-0.4, 0.05})
       for (double t3 : {-0.2, 0.6}) {
         const Mat3 S = shifterHip312(t1, t2, t3);
-        const Mat3 R = (Eigen::AngleAxisd(t1, Vec3::UnitZ()) * Eigen::AngleAxisd(t2, Vec3::UnitX()) *
-                        Eigen::AngleAxisd(t3, Vec3::UnitY())).toRotationMatrix();
+        const Mat3 R =
+            (Eigen::AngleAxisd(t1, Vec3::UnitZ()) * Eigen::AngleAxisd(t2, Vec3::UnitX()) * Eigen::AngleAxisd(t3, Vec3::UnitY())).toRotationMatrix();
         EXPECT_TRUE(S.isApprox(R, 1e-14));
       }
 }
@@ -120,8 +120,8 @@ TEST(Kinematics, AngularVelocitiesMatchFiniteDifferencesOfTheShifters) {
     // Eq. E.4: femur relative to pelvis in pelvis axes.
     const double t1 = f.q_rad[0], t2 = f.q_rad[1];
     const auto& qd = f.qdot_rad_s;
-    const Vec3 e4(qd[1] * std::cos(t1) - qd[2] * std::sin(t1) * std::cos(t2),
-                  qd[1] * std::sin(t1) + qd[2] * std::cos(t1) * std::cos(t2), qd[0] + qd[2] * std::sin(t2));
+    const Vec3 e4(qd[1] * std::cos(t1) - qd[2] * std::sin(t1) * std::cos(t2), qd[1] * std::sin(t1) + qd[2] * std::cos(t1) * std::cos(t2),
+                  qd[0] + qd[2] * std::sin(t2));
     EXPECT_LT((k.omega_rad_s[1] - e4).norm(), 1e-13);
     // Eq. E.7: theta5-dot from the patella spline's slope.
     EXPECT_NEAR(k.theta5_dot_rad_s, m.knee.tibia_patella_rz.eval(f.q_rad[kKneeAngle]).slope * qd[kKneeAngle], 1e-15);

@@ -105,23 +105,22 @@ TEST(ModelLoader, RejectsOtherBrokenFiles) {
 
 // Table 4.4 as printed in the thesis (F_o^M N, L_o^M cm, alpha_0 deg, L_s^T cm), typed independently of
 // the JSON.
-struct T44 { const char* id; double F, Lo_cm, a_deg, Ls_cm; };
+struct T44 {
+  const char* id;
+  double F, Lo_cm, a_deg, Ls_cm;
+};
 constexpr T44 kTable44[43] = {
-    {"glut_med1", 550, 5.4, 8, 7.8},     {"glut_med2", 380, 8.4, 0, 5.3},     {"glut_med3", 435, 6.5, 19, 5.3},
-    {"glut_min1", 180, 6.8, 10, 1.6},    {"glut_min2", 190, 5.6, 0, 2.6},     {"glut_min3", 215, 3.8, 1, 5.1},
-    {"glut_max1", 380, 14.2, 5, 12.5},   {"glut_max2", 550, 14.7, 0, 12.7},   {"glut_max3", 370, 14.4, 5, 14.5},
-    {"add_mag1", 345, 8.7, 5, 6.0},      {"add_mag2", 310, 12.1, 3, 13.0},    {"add_mag3", 445, 13.1, 5, 26.0},
-    {"add_long", 420, 13.8, 6, 11.0},    {"add_brev", 285, 13.3, 0, 2.0},     {"pect", 175, 13.3, 0, 0.1},
-    {"iliacus", 430, 10.0, 7, 9.0},      {"psoas", 370, 10.4, 8, 13.0},       {"quad_fem", 255, 5.4, 0, 2.4},
-    {"gem", 110, 2.4, 0, 3.9},           {"peri", 295, 2.6, 10, 11.5},        {"rect_fem", 780, 8.4, 5, 34.6},
-    {"semimem", 1030, 8.0, 15, 35.9},    {"semiten", 330, 20.1, 5, 26.2},     {"bifemlh", 720, 10.9, 0, 34.1},
-    {"grac", 110, 35.2, 3, 14.0},        {"sar", 105, 57.9, 0, 4.0},          {"tfl", 155, 9.5, 3, 42.5},
-    {"vas_med", 1295, 8.9, 5, 12.6},     {"vas_int", 1235, 8.7, 3, 13.6},     {"vas_lat", 1870, 8.4, 5, 15.7},
-    {"bifemsh", 400, 17.3, 23, 10.0},    {"med_gas", 1115, 4.5, 17, 40.8},    {"lat_gas", 490, 6.4, 8, 38.5},
-    {"soleus", 2830, 3.0, 25, 26.8},     {"tib_post", 1270, 3.1, 12, 31.0},   {"tib_ant", 600, 9.8, 5, 22.3},
-    {"flex_dig", 310, 3.4, 7, 40.0},     {"flex_hal", 320, 4.3, 10, 38.0},    {"per_brev", 350, 5.0, 5, 16.1},
-    {"per_long", 755, 4.9, 10, 34.5},    {"per_tert", 90, 7.9, 13, 10.0},     {"ext_dig", 340, 10.2, 8, 34.5},
-    {"ext_hal", 110, 11.1, 6, 30.5}};
+    {"glut_med1", 550, 5.4, 8, 7.8},   {"glut_med2", 380, 8.4, 0, 5.3},  {"glut_med3", 435, 6.5, 19, 5.3},  {"glut_min1", 180, 6.8, 10, 1.6},
+    {"glut_min2", 190, 5.6, 0, 2.6},   {"glut_min3", 215, 3.8, 1, 5.1},  {"glut_max1", 380, 14.2, 5, 12.5}, {"glut_max2", 550, 14.7, 0, 12.7},
+    {"glut_max3", 370, 14.4, 5, 14.5}, {"add_mag1", 345, 8.7, 5, 6.0},   {"add_mag2", 310, 12.1, 3, 13.0},  {"add_mag3", 445, 13.1, 5, 26.0},
+    {"add_long", 420, 13.8, 6, 11.0},  {"add_brev", 285, 13.3, 0, 2.0},  {"pect", 175, 13.3, 0, 0.1},       {"iliacus", 430, 10.0, 7, 9.0},
+    {"psoas", 370, 10.4, 8, 13.0},     {"quad_fem", 255, 5.4, 0, 2.4},   {"gem", 110, 2.4, 0, 3.9},         {"peri", 295, 2.6, 10, 11.5},
+    {"rect_fem", 780, 8.4, 5, 34.6},   {"semimem", 1030, 8.0, 15, 35.9}, {"semiten", 330, 20.1, 5, 26.2},   {"bifemlh", 720, 10.9, 0, 34.1},
+    {"grac", 110, 35.2, 3, 14.0},      {"sar", 105, 57.9, 0, 4.0},       {"tfl", 155, 9.5, 3, 42.5},        {"vas_med", 1295, 8.9, 5, 12.6},
+    {"vas_int", 1235, 8.7, 3, 13.6},   {"vas_lat", 1870, 8.4, 5, 15.7},  {"bifemsh", 400, 17.3, 23, 10.0},  {"med_gas", 1115, 4.5, 17, 40.8},
+    {"lat_gas", 490, 6.4, 8, 38.5},    {"soleus", 2830, 3.0, 25, 26.8},  {"tib_post", 1270, 3.1, 12, 31.0}, {"tib_ant", 600, 9.8, 5, 22.3},
+    {"flex_dig", 310, 3.4, 7, 40.0},   {"flex_hal", 320, 4.3, 10, 38.0}, {"per_brev", 350, 5.0, 5, 16.1},   {"per_long", 755, 4.9, 10, 34.5},
+    {"per_tert", 90, 7.9, 13, 10.0},   {"ext_dig", 340, 10.2, 8, 34.5},  {"ext_hal", 110, 11.1, 6, 30.5}};
 
 TEST(BundledModel, ParametersEqualTable44) {
   const Model& m = test::bundledModel();
@@ -141,9 +140,7 @@ TEST(BundledModel, ParametersEqualTable44) {
 
 TEST(BundledModel, PathPointsCheckedByHandAgainstAppendixF) {
   const Model& m = test::bundledModel();
-  auto point = [&](const char* id, std::size_t k) -> const PathPoint& {
-    return m.muscles[static_cast<std::size_t>(*m.muscleIndex(id))].path[k];
-  };
+  auto point = [&](const char* id, std::size_t k) -> const PathPoint& { return m.muscles[static_cast<std::size_t>(*m.muscleIndex(id))].path[k]; };
   // GMed1: Origin /-0.0408, 0.0304, 0.1209/ pelvis, Insertion /-0.0218, -0.0117, 0.0555/ femur.
   EXPECT_EQ(point("glut_med1", 0).body, Body::Pelvis);
   EXPECT_TRUE(point("glut_med1", 0).location_m.isApprox(Vec3(-0.0408, 0.0304, 0.1209)));

@@ -54,8 +54,7 @@ TEST(ScaleModel, UniformFactorScalesLengthsAndKeepsNormalisedStateAndForces) {
       EXPECT_NEAR(gb.mt_length_m, s * ga.mt_length_m, 1e-13 * ga.mt_length_m);
       EXPECT_NEAR(gb.mt_shortening_velocity_m_s, s * ga.mt_shortening_velocity_m_s, 1e-12);
       for (int c = 0; c < kNumCoords; ++c) EXPECT_NEAR(gb.moment_arm_m[c], s * ga.moment_arm_m[c], 1e-13);
-      for (const MomentComponent& mc : kMomentComponents)
-        EXPECT_NEAR(gb.moment_vectors.component(mc), s * ga.moment_vectors.component(mc), 1e-13);
+      for (const MomentComponent& mc : kMomentComponents) EXPECT_NEAR(gb.moment_vectors.component(mc), s * ga.moment_vectors.component(mc), 1e-13);
       const auto &pa = m.muscles[k].params, &pb = scaled->muscles[k].params;
       EXPECT_NEAR(pb.optimal_fiber_length_m, s * pa.optimal_fiber_length_m, 1e-15);
       EXPECT_NEAR(pb.tendon_slack_length_m, s * pa.tendon_slack_length_m, 1e-15);

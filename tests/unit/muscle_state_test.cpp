@@ -14,8 +14,8 @@ namespace {
 
 TEST(Curves, SplinesReproduceTheirControlPoints) {
   const Model& m = test::bundledModel();
-  for (const NaturalCubicSpline* s : {&m.curves.active_force_length, &m.curves.passive_force_length,
-                                      &m.curves.force_velocity, &m.curves.tendon_force_strain})
+  for (const NaturalCubicSpline* s :
+       {&m.curves.active_force_length, &m.curves.passive_force_length, &m.curves.force_velocity, &m.curves.tendon_force_strain})
     for (std::size_t i = 0; i < s->knots().size(); ++i) EXPECT_NEAR(s->value(s->knots()[i]), s->values()[i], 1e-12);
 }
 
@@ -78,7 +78,7 @@ TrialStates computeBundledTrial(const Model& m) {
     std::vector<MuscleState> s(m.muscles.size());
     for (std::size_t i = 0; i < m.muscles.size(); ++i)
       detail::computeMusculotendon(m, m.muscles[i].params, out.geometry.back().geometry[i].mt_length_m,
-                         out.geometry.back().geometry[i].mt_shortening_velocity_m_s, s[i]);
+                                   out.geometry.back().geometry[i].mt_shortening_velocity_m_s, s[i]);
     out.states.push_back(std::move(s));
   }
   return out;
@@ -95,16 +95,15 @@ TEST(Equilibrium, HoldsOnEveryFrameAndMuscleOfTheBundledTrial) {
       const double lmt = t.geometry[fr].geometry[i].mt_length_m;
       const auto& p = m.muscles[i].params;
       SCOPED_TRACE(m.muscles[i].id + " frame " + std::to_string(fr));
-      for (double v : {s.fiber_length_m, s.tendon_length_m, s.tendon_strain, s.pennation_angle_rad,
-                       s.fiber_shortening_velocity_m_s, s.static_force_N, s.tendon_force_N, s.dynamic_force_N})
+      for (double v : {s.fiber_length_m, s.tendon_length_m, s.tendon_strain, s.pennation_angle_rad, s.fiber_shortening_velocity_m_s, s.static_force_N,
+                       s.tendon_force_N, s.dynamic_force_N})
         ASSERT_TRUE(std::isfinite(v));
       EXPECT_TRUE(s.converged);
       EXPECT_LE(std::abs(s.equilibrium_residual), kEquilibriumTolerance);
       // Eq. 4.25: L^MT = L^T + L^M cos(alpha), to rounding.
       EXPECT_NEAR(lmt, s.tendon_length_m + s.fiber_length_m * std::cos(s.pennation_angle_rad), 1e-12);
       // Eq. 4.27: constant thickness.
-      EXPECT_NEAR(s.fiber_length_m * std::sin(s.pennation_angle_rad),
-                  p.optimal_fiber_length_m * std::sin(p.pennation_angle_rad), 1e-12);
+      EXPECT_NEAR(s.fiber_length_m * std::sin(s.pennation_angle_rad), p.optimal_fiber_length_m * std::sin(p.pennation_angle_rad), 1e-12);
       EXPECT_GE(s.dynamic_force_N, 0.0);
       EXPECT_LE(s.dynamic_force_N, 1.8 * s.static_force_N + 1e-12);
       if (s.state == FiberState::Slack) {
@@ -116,8 +115,7 @@ TEST(Equilibrium, HoldsOnEveryFrameAndMuscleOfTheBundledTrial) {
         // Eq. 4.26, and the linear tendon of Eq. 4.34 giving the same force.
         EXPECT_NEAR(s.tendon_force_N, s.static_force_N * std::cos(s.pennation_angle_rad), 1e-9);
         const double kT = m.mt.tendon_stiffness_numerator * p.max_isometric_force_N / p.tendon_slack_length_m;
-        EXPECT_NEAR(s.tendon_force_N, kT * (s.tendon_length_m - p.tendon_slack_length_m),
-                    kEquilibriumTolerance * p.max_isometric_force_N * 1.0001);
+        EXPECT_NEAR(s.tendon_force_N, kT * (s.tendon_length_m - p.tendon_slack_length_m), kEquilibriumTolerance * p.max_isometric_force_N * 1.0001);
       }
     }
   EXPECT_GT(taut, 0);
@@ -131,8 +129,7 @@ TEST(FiberVelocity, MatchesTheRateOfFiberLengthAlongTheResampledTrial) {
   const double dt = 1e-5;
   int compared = 0;
   double worstRel = 0.0;
-  test::forEachResampledSample(m, traj, 0.0029, dt, [&](double t, const FrameCoordinates& f, const FrameCoordinates& fp,
-                                                      const FrameCoordinates& fm) {
+  test::forEachResampledSample(m, traj, 0.0029, dt, [&](double t, const FrameCoordinates& f, const FrameCoordinates& fp, const FrameCoordinates& fm) {
     computeGeometry(m, g, f);
     computeGeometry(m, gp, fp);
     computeGeometry(m, gm, fm);
@@ -324,12 +321,20 @@ double thesisFiberLength(const Model& m, const MuscleParameters& p, double lmt, 
   } else {  // DescendFL: which half of the descending limb
     norml = 1.33;
     const double e0 = calc(norml);
-    if (ntf2 < 0.0 || e0 > 0.0) { norml = 1.165; incrm = 0.0825; }
-    else { norml = 1.465; incrm = 0.0675; }
+    if (ntf2 < 0.0 || e0 > 0.0) {
+      norml = 1.165;
+      incrm = 0.0825;
+    } else {
+      norml = 1.465;
+      incrm = 0.0675;
+    }
     start = norml;
   }
   double err = calc(norml);
-  if (std::abs(err) <= 1e-6) { error = err; return norml; }
+  if (std::abs(err) <= 1e-6) {
+    error = err;
+    return norml;
+  }
   // Stage one: halving steps towards a sign change (15 at most).
   std::vector<double> nm(16), er(16);
   int j = 1;
@@ -340,10 +345,19 @@ double thesisFiberLength(const Model& m, const MuscleParameters& p, double lmt, 
     norml += prevErr < 0.0 ? inc : -inc;
     nm[static_cast<std::size_t>(j)] = norml;
     er[static_cast<std::size_t>(j)] = calc(norml);
-    if (std::abs(er[static_cast<std::size_t>(j)]) <= 1e-6) { error = er[static_cast<std::size_t>(j)]; return norml; }
-    if ((er[static_cast<std::size_t>(j)] > 0.0) != (prevErr > 0.0)) { found = true; break; }
+    if (std::abs(er[static_cast<std::size_t>(j)]) <= 1e-6) {
+      error = er[static_cast<std::size_t>(j)];
+      return norml;
+    }
+    if ((er[static_cast<std::size_t>(j)] > 0.0) != (prevErr > 0.0)) {
+      found = true;
+      break;
+    }
   }
-  if (!found) { error = calc(norml); return norml; }  // the thesis returns here, unconverged (goto 190)
+  if (!found) {
+    error = calc(norml);
+    return norml;
+  }  // the thesis returns here, unconverged (goto 190)
   // Stage two: bisection between the last two points (25 halvings), keeping the best of each sign.
   const double a = j == 1 ? start : nm[static_cast<std::size_t>(j - 1)], b = nm[static_cast<std::size_t>(j)];
   norml = 0.5 * (a + b);
@@ -354,7 +368,13 @@ double thesisFiberLength(const Model& m, const MuscleParameters& p, double lmt, 
     norml += e2 < 0.0 ? inc2 : -inc2;
     inc2 /= 2.0;
     e2 = calc(norml);
-    if (e2 < 0.0) { nn = norml; ne = e2; } else { pn = norml; pe = e2; }
+    if (e2 < 0.0) {
+      nn = norml;
+      ne = e2;
+    } else {
+      pn = norml;
+      pe = e2;
+    }
   }
   if (std::abs(e2) > 1e-6) norml = std::abs(ne) >= pe ? pn : nn;
   error = calc(norml);

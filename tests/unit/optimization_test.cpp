@@ -98,7 +98,10 @@ TEST(StaticOptimization, InfeasibleFramesGiveTheUniqueNearestTorqueAndItsForces)
     for (int i = 0; i < p.muscles; ++i) {
       const auto ui = static_cast<std::size_t>(i);
       const double g = p.A.col(i).head(6).dot(y), F = s.force_N[ui], u = p.upper_N[ui];
-      if (u <= 0.0) { EXPECT_EQ(F, 0.0); continue; }
+      if (u <= 0.0) {
+        EXPECT_EQ(F, 0.0);
+        continue;
+      }
       if (g > gtol) {
         EXPECT_LE(F, 1e-9 * u) << "muscle " << i;
       }
@@ -136,8 +139,7 @@ TEST(StaticOptimization, DefaultSolverAgreesWithIpoptOnEveryFrame) {
   for (std::size_t i = 0; i < r.frames.size(); ++i) {
     EXPECT_EQ(ref.frames[i].forces.status, r.frames[i].forces.status) << "frame " << i;
     std::string why;
-    EXPECT_TRUE(forcesAgree(r.frames[i].forces, ref.frames[i].forces, r.frames[i].problem.muscles, why))
-        << "frame " << i << " " << why;
+    EXPECT_TRUE(forcesAgree(r.frames[i].forces, ref.frames[i].forces, r.frames[i].problem.muscles, why)) << "frame " << i << " " << why;
     for (int q = 0; q < 6; ++q)
       EXPECT_NEAR(r.frames[i].forces.residual_Nm[static_cast<std::size_t>(q)], ref.frames[i].forces.residual_Nm[static_cast<std::size_t>(q)], 1e-6);
   }
@@ -189,7 +191,8 @@ TEST(StaticOptimization, ReservesMakeEveryFrameOptimal) {
     std::string why;
     EXPECT_TRUE(forcesAgree(r.frames[i].forces, ref.frames[i].forces, r.frames[i].problem.muscles, why)) << i << " " << why;
     for (int q = 0; q < 6; ++q)
-      EXPECT_NEAR(r.frames[i].forces.reserve_torque_Nm[static_cast<std::size_t>(q)], ref.frames[i].forces.reserve_torque_Nm[static_cast<std::size_t>(q)], 1e-6);
+      EXPECT_NEAR(r.frames[i].forces.reserve_torque_Nm[static_cast<std::size_t>(q)],
+                  ref.frames[i].forces.reserve_torque_Nm[static_cast<std::size_t>(q)], 1e-6);
   }
 }
 
@@ -223,7 +226,8 @@ TEST_P(OtherCriteria, AgreeWithIpoptAndTheKktConditions) {
     computeFrame(m, b, p.frames[i], Stage::Forces, frameTorques(t, i), oi);
     SCOPED_TRACE("frame " + std::to_string(i));
     ASSERT_EQ(a.forces.status, b.forces.status);
-    for (int q = 0; q < 6; ++q) EXPECT_NEAR(a.forces.residual_Nm[static_cast<std::size_t>(q)], b.forces.residual_Nm[static_cast<std::size_t>(q)], 1e-6);
+    for (int q = 0; q < 6; ++q)
+      EXPECT_NEAR(a.forces.residual_Nm[static_cast<std::size_t>(q)], b.forces.residual_Nm[static_cast<std::size_t>(q)], 1e-6);
     if (c.type == CriterionType::MinMax) {
       // The largest activation is unique; the rest of the min-max optimum is not (Ipopt returns an interior
       // point of the optimal face, we the tie-break of docs/optimization.md).

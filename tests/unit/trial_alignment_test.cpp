@@ -29,9 +29,7 @@ namespace {
 using nlohmann::json;
 
 // LEMMM_DATA_DIR is <repo>/data; the shared material sits beside the repository, at <repo>/../shared.
-std::string winterTablePath() {
-  return std::string(LEMMM_DATA_DIR) + "/../../shared/data/winter2009_appendix_a_every_third_frame.json";
-}
+std::string winterTablePath() { return std::string(LEMMM_DATA_DIR) + "/../../shared/data/winter2009_appendix_a_every_third_frame.json"; }
 
 json winterTable() {
   std::ifstream in(winterTablePath());
@@ -125,8 +123,7 @@ TEST(TrialAlignment, AnglesAndMomentsEqualWinterToThePrintedPrecision) {
       ASSERT_EQ(series.size(), 69u) << q.block << "." << q.key;
       const double ours = q.to_winter * series.at(i).get<double>();
       const double winter = row.at(q.winter_key).get<double>();
-      EXPECT_NEAR(ours, winter, q.tol) << "frame " << frame << ": " << q.block << "." << q.key << " vs Winter's "
-                                       << q.winter_key;
+      EXPECT_NEAR(ours, winter, q.tol) << "frame " << frame << ": " << q.block << "." << q.key << " vs Winter's " << q.winter_key;
       ++compared;
     }
   }

@@ -144,8 +144,7 @@ double meanOver(const std::vector<double>& v, const std::vector<std::size_t>& w)
   return s / static_cast<double>(w.size());
 }
 
-bool contractionHolds(const std::string& type, const std::vector<double>& v, const std::vector<std::size_t>& w,
-                      std::ostringstream& why) {
+bool contractionHolds(const std::string& type, const std::vector<double>& v, const std::vector<std::size_t>& w, std::ostringstream& why) {
   const double mean = meanOver(v, w);
   why << ", mean V^M " << mean * 1e3 << " mm/s";
   if (type == "concentric") return mean > 0.0;
@@ -186,8 +185,7 @@ bool claimHolds(const json& claim, const Evaluation& ev, std::ostringstream& why
           }
           if (!cell->agree()) {
             holds = false;
-            why << "\n  " << id << " " << ph << ": predicted " << (cell->predicted ? "on" : "off") << ", EMG "
-                << (cell->emg ? "on" : "off");
+            why << "\n  " << id << " " << ph << ": predicted " << (cell->predicted ? "on" : "off") << ", EMG " << (cell->emg ? "on" : "off");
           }
         }
       }
@@ -210,8 +208,7 @@ bool claimHolds(const json& claim, const Evaluation& ev, std::ostringstream& why
           why << ": mean force " << mean << " N vs " << limit << " N (" << (on ? "on" : "off") << ")";
           ok = on == (check.at("expect") == "on");
         }
-        if (check.contains("contraction"))
-          ok = contractionHolds(check.at("contraction").get<std::string>(), ev.run.velocity_m_s[k], w, why) && ok;
+        if (check.contains("contraction")) ok = contractionHolds(check.at("contraction").get<std::string>(), ev.run.velocity_m_s[k], w, why) && ok;
       } else if (contraction_only) {
         continue;
       } else if (check.value("stretched_past_optimum", false)) {
@@ -219,9 +216,8 @@ bool claimHolds(const json& claim, const Evaluation& ev, std::ostringstream& why
         why << ": mean L^M/L_o^M " << l;
         ok = l > 1.0;
       } else if (check.contains("peak_at")) {
-        const std::size_t at = *std::max_element(w.begin(), w.end(), [&](std::size_t a, std::size_t b) {
-          return ev.run.force_N[k][a] < ev.run.force_N[k][b];
-        });
+        const std::size_t at =
+            *std::max_element(w.begin(), w.end(), [&](std::size_t a, std::size_t b) { return ev.run.force_N[k][a] < ev.run.force_N[k][b]; });
         why << ": largest force at " << ev.run.pct[at] << " %";
         ok = std::abs(ev.run.pct[at] - check.at("peak_at").get<double>()) <= check.at("tolerance").get<double>();
       } else {
@@ -286,8 +282,8 @@ TEST(Validation, EmgConcordanceIsTheRecordedOne) {
   const json& rec = claimsFile().at("emg_concordance_percent");
   const double thr = claimsFile().at("criterion").at("threshold").get<double>();
   for (const auto& [name, run] : {std::pair<const char*, const TrialRun*>{"as_is", &asIs()}, {"reserves", &withReserves()}}) {
-    const EmgConcordance c = computeEmgConcordance(perry(), test::bundledModel(), run->pct,
-                                                   [&](std::size_t k, std::size_t i) { return run->force_N[k][i]; }, thr);
+    const EmgConcordance c = computeEmgConcordance(
+        perry(), test::bundledModel(), run->pct, [&](std::size_t k, std::size_t i) { return run->force_N[k][i]; }, thr);
     EXPECT_NEAR(c.concordancePercent(), rec.at(name).get<double>(), 0.005) << name;
   }
 }
@@ -384,13 +380,12 @@ std::vector<std::size_t> claimIndices() {
   return v;
 }
 
-INSTANTIATE_TEST_SUITE_P(Chapter5, ChapterFiveClaim, ::testing::ValuesIn(claimIndices()),
-                         [](const ::testing::TestParamInfo<std::size_t>& p) {
-                           std::string id = "fig" + claimsFile().at("claims").at(p.param).at("id").get<std::string>();
-                           for (char& ch : id)
-                             if (ch == '.' || ch == '-') ch = '_';
-                           return id;
-                         });
+INSTANTIATE_TEST_SUITE_P(Chapter5, ChapterFiveClaim, ::testing::ValuesIn(claimIndices()), [](const ::testing::TestParamInfo<std::size_t>& p) {
+  std::string id = "fig" + claimsFile().at("claims").at(p.param).at("id").get<std::string>();
+  for (char& ch : id)
+    if (ch == '.' || ch == '-') ch = '_';
+  return id;
+});
 
 // Where a reason says the thesis' contraction comes from its reversed ankle sign, the same model with the
 // ankle angle and rate negated gives the thesis' contraction for every muscle of the claim.

@@ -45,7 +45,7 @@ struct EmgCell {
   [[nodiscard]] bool agree() const noexcept { return predicted == emg; }
 };
 struct EmgMuscle {
-  std::size_t muscle = 0;                   // index in the model
+  std::size_t muscle = 0;  // index in the model
   const std::vector<std::array<double, 2>>* on = nullptr;
   std::vector<std::optional<EmgCell>> cells;  // by phase; empty optional: the phase has no frame
   double peak_N = 0.0;
@@ -54,7 +54,7 @@ struct EmgMuscle {
 };
 struct EmgConcordance {
   double threshold = 0.1;
-  std::vector<int> phase_frames;  // frames in each phase
+  std::vector<int> phase_frames;   // frames in each phase
   std::vector<EmgMuscle> muscles;  // model order, the muscles with EMG data
   int agree = 0, total = 0;
   [[nodiscard]] double concordancePercent() const noexcept { return total ? 100.0 * agree / total : 0.0; }
@@ -62,7 +62,6 @@ struct EmgConcordance {
 
 // force(muscle, frame) in N; gait_percent per frame (gaitCyclePercent).
 EmgConcordance computeEmgConcordance(const EmgTiming& emg, const Model& model, const std::vector<double>& gait_percent,
-                                     const std::function<double(std::size_t muscle, std::size_t frame)>& force,
-                                     double threshold = 0.1);
+                                     const std::function<double(std::size_t muscle, std::size_t frame)>& force, double threshold = 0.1);
 
 }  // namespace lemmm

@@ -53,9 +53,9 @@ class TrialError : public PointerError<std::invalid_argument> {
 
 }  // namespace lemmm
 
-#define LEMMM_DEMAND(cond, why)                                          \
-  do {                                                                   \
-    if (!(cond)) ::lemmm::failDemand(#cond, (why), __FILE__, __LINE__);  \
+#define LEMMM_DEMAND(cond, why)                                         \
+  do {                                                                  \
+    if (!(cond)) ::lemmm::failDemand(#cond, (why), __FILE__, __LINE__); \
   } while (false)
 
 #ifdef NDEBUG

@@ -20,11 +20,11 @@ struct MomentVectors {
 };
 
 struct MuscleGeometry {
-  double mt_length_m = 0.0;                // L^MT, Eq. 4.4
-  double mt_shortening_velocity_m_s = 0.0; // V^MT = -dL^MT/dt = sum_q r_q qdot_q (shortening > 0)
+  double mt_length_m = 0.0;                       // L^MT, Eq. 4.4
+  double mt_shortening_velocity_m_s = 0.0;        // V^MT = -dL^MT/dt = sum_q r_q qdot_q (shortening > 0)
   std::array<double, kNumCoords> moment_arm_m{};  // r_q = -dL^MT/dq; exactly 0 for coordinates not crossed
   MomentVectors moment_vectors;
-  int active_points = 0;                   // points on the path at this knee angle
+  int active_points = 0;  // points on the path at this knee angle
 };
 
 // Stage 1 of a frame: the kinematics (data.kinematics), then every muscle's path (data.geometry). No

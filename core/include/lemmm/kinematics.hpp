@@ -25,9 +25,9 @@ struct Twist {
 
 struct KinematicsData {
   // Knee kinematic functions at this knee angle (Appendix A) and their slopes d/d(knee_angle).
-  double theta5_rad = 0.0;           // patella angle (Fig. A.5)
-  double dtheta5_dknee = 0.0;        // slope of Fig. A.5
-  double theta5_dot_rad_s = 0.0;     // Eq. E.7
+  double theta5_rad = 0.0;                                                         // patella angle (Fig. A.5)
+  double dtheta5_dknee = 0.0;                                                      // slope of Fig. A.5
+  double theta5_dot_rad_s = 0.0;                                                   // Eq. E.7
   Vec3 r_femur_tibia_m = Vec3::Zero(), dr_femur_tibia_dknee_m = Vec3::Zero();      // ^f r^t (femur axes)
   Vec3 r_tibia_patella_m = Vec3::Zero(), dr_tibia_patella_dknee_m = Vec3::Zero();  // ^t r^pa (tibia axes)
 
@@ -46,8 +46,8 @@ struct KinematicsData {
 
 // Shifters of Appendix B/C (also used directly by tests).
 Mat3 shifterHip312(double theta1, double theta2, double theta3) noexcept;  // Eq. B.17
-Mat3 shifterZ(double angle) noexcept;                                       // Eqs. B.19, B.21
-Mat3 shifterEuler(const Vec3& unit_axis, double angle) noexcept;            // Eq. C.5 with Eqs. C.1-C.2
+Mat3 shifterZ(double angle) noexcept;                                      // Eqs. B.19, B.21
+Mat3 shifterEuler(const Vec3& unit_axis, double angle) noexcept;           // Eq. C.5 with Eqs. C.1-C.2
 
 // Positions and twists (everything but the velocities) of one frame.
 void computePositionKinematics(const Model& model, KinematicsData& d, const std::array<double, kNumCoords>& q_rad) noexcept;

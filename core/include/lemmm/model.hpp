@@ -18,16 +18,15 @@ namespace lemmm {
 // Body segments of Table 4.1, in tree order (a parent precedes its children).
 enum class Body : std::uint8_t { Pelvis, Femur, Tibia, Patella, Talus, Calcaneus, Toes };
 inline constexpr int kNumBodies = 7;
-inline constexpr std::array<std::string_view, kNumBodies> kBodyNames = {
-    "pelvis", "femur", "tibia", "patella", "talus", "calcaneus", "toes"};
+inline constexpr std::array<std::string_view, kNumBodies> kBodyNames = {"pelvis", "femur", "tibia", "patella", "talus", "calcaneus", "toes"};
 // Parent of each body in the kinematic tree (pelvis is the root; the patella hangs on the tibia).
 inline constexpr std::array<int, kNumBodies> kBodyParent = {-1, 0, 1, 2, 2, 4, 5};
 
 // Generalized coordinates of Table 4.3 (theta5, the patella angle, is computed, never an input).
 enum Coord : int { kHipFlexion = 0, kHipAdduction, kHipRotation, kKneeAngle, kAnkleAngle, kSubtalarAngle, kMtpAngle };
 inline constexpr int kNumCoords = 7;
-inline constexpr std::array<std::string_view, kNumCoords> kCoordIds = {
-    "hip_flexion", "hip_adduction", "hip_rotation", "knee_angle", "ankle_angle", "subtalar_angle", "mtp_angle"};
+inline constexpr std::array<std::string_view, kNumCoords> kCoordIds = {"hip_flexion", "hip_adduction",  "hip_rotation", "knee_angle",
+                                                                       "ankle_angle", "subtalar_angle", "mtp_angle"};
 std::optional<int> coordIndex(std::string_view id) noexcept;
 std::optional<Body> bodyFromName(std::string_view name) noexcept;
 
@@ -36,8 +35,7 @@ std::optional<Body> bodyFromName(std::string_view name) noexcept;
 // (its origin is the joint centre).
 enum class MomentJoint : std::uint8_t { Hip, Knee, Ankle };
 inline constexpr int kNumMomentJoints = 3;
-inline constexpr std::array<MomentJoint, kNumMomentJoints> kMomentJoints = {MomentJoint::Hip, MomentJoint::Knee,
-                                                                            MomentJoint::Ankle};
+inline constexpr std::array<MomentJoint, kNumMomentJoints> kMomentJoints = {MomentJoint::Hip, MomentJoint::Knee, MomentJoint::Ankle};
 inline constexpr std::array<int, kNumMomentJoints> kMomentJointCoordinate = {kHipFlexion, kKneeAngle, kAnkleAngle};
 inline constexpr std::array<Body, kNumMomentJoints> kMomentJointDistalBody = {Body::Femur, Body::Tibia, Body::Talus};
 inline constexpr std::size_t index(MomentJoint j) noexcept { return static_cast<std::size_t>(j); }
@@ -50,11 +48,11 @@ struct MomentComponent {
   int axis;  // 0 x, 1 y, 2 z of the joint's vector
 };
 inline constexpr std::array<MomentComponent, 6> kMomentComponents = {{{"hip_x", MomentJoint::Hip, 0},
-                                                                       {"hip_y", MomentJoint::Hip, 1},
-                                                                       {"hip_z", MomentJoint::Hip, 2},
-                                                                       {"knee_z", MomentJoint::Knee, 2},
-                                                                       {"ankle_z", MomentJoint::Ankle, 2},
-                                                                       {"subtalar_x", MomentJoint::Ankle, 0}}};
+                                                                      {"hip_y", MomentJoint::Hip, 1},
+                                                                      {"hip_z", MomentJoint::Hip, 2},
+                                                                      {"knee_z", MomentJoint::Knee, 2},
+                                                                      {"ankle_z", MomentJoint::Ankle, 2},
+                                                                      {"subtalar_x", MomentJoint::Ankle, 0}}};
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
@@ -79,7 +77,7 @@ struct ActiveInterval {
 struct PathPoint {
   std::string name;
   Body body = Body::Pelvis;
-  Vec3 location_m = Vec3::Zero();       // in the body's frame
+  Vec3 location_m = Vec3::Zero();        // in the body's frame
   std::optional<ActiveInterval> active;  // on knee_angle; absent: always on the path
 };
 
@@ -103,8 +101,8 @@ struct Muscle {
   MuscleParameters params;
   std::vector<PathPoint> path;
   // Derived from the path's bodies (deriveMuscleTopology):
-  std::array<bool, kNumCoords> crosses{};                // coordinates whose joint some segment spans
-  std::array<bool, kNumMomentJoints> has_moment_vector{}; // by MomentJoint: the joint's coordinate crossed
+  std::array<bool, kNumCoords> crosses{};                  // coordinates whose joint some segment spans
+  std::array<bool, kNumMomentJoints> has_moment_vector{};  // by MomentJoint: the joint's coordinate crossed
   [[nodiscard]] bool hasMomentVector(MomentJoint j) const noexcept { return has_moment_vector[index(j)]; }
 };
 
@@ -125,8 +123,8 @@ struct Curves {
 };
 
 struct KneeSplines {
-  NaturalCubicSpline femur_tibia_x, femur_tibia_y;                      // ^f r^t (m) vs knee_angle
-  NaturalCubicSpline tibia_patella_x, tibia_patella_y, tibia_patella_rz; // ^t r^pa (m), theta5 (rad)
+  NaturalCubicSpline femur_tibia_x, femur_tibia_y;                        // ^f r^t (m) vs knee_angle
+  NaturalCubicSpline tibia_patella_x, tibia_patella_y, tibia_patella_rz;  // ^t r^pa (m), theta5 (rad)
   double femur_tibia_z_m = 0.0;
   double tibia_patella_z_m = 0.0;
 };

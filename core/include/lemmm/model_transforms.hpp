@@ -10,8 +10,7 @@ namespace lemmm {
 
 // OpenSim Scale tool factors: per body, component-wise in the body's own frame.
 struct SegmentScales {
-  std::array<Vec3, kNumBodies> factors = {Vec3::Ones(), Vec3::Ones(), Vec3::Ones(), Vec3::Ones(),
-                                          Vec3::Ones(), Vec3::Ones(), Vec3::Ones()};
+  std::array<Vec3, kNumBodies> factors = {Vec3::Ones(), Vec3::Ones(), Vec3::Ones(), Vec3::Ones(), Vec3::Ones(), Vec3::Ones(), Vec3::Ones()};
   // F_o^M of every muscle is multiplied by this (strength scaling; 1: OpenSim's default, forces unchanged).
   double max_isometric_force_factor = 1.0;
   [[nodiscard]] Vec3& operator[](Body b) noexcept { return factors[static_cast<std::size_t>(b)]; }

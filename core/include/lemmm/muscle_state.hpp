@@ -29,11 +29,11 @@ struct MuscleState {
   double tendon_force_N = 0.0;                 // F^T = F^M cos(alpha), Eq. 4.26
   double dynamic_force_N = 0.0;                // F^dyn, Eq. 4.37
   FiberState state = FiberState::Taut;
-  bool converged = true;                       // equilibrium residual <= kEquilibriumTolerance
-  double equilibrium_residual = 0.0;           // normalized force error of Eqs. 4.30 vs 4.35 at the root
+  bool converged = true;              // equilibrium residual <= kEquilibriumTolerance
+  double equilibrium_residual = 0.0;  // normalized force error of Eqs. 4.30 vs 4.35 at the root
   int iterations = 0;
-  bool strain_warning = false;                 // tendon strain >= model.mt.tendon_strain_warning
-  bool velocity_warning = false;               // V^M >= V^max (F^dyn set to 0)
+  bool strain_warning = false;    // tendon strain >= model.mt.tendon_strain_warning
+  bool velocity_warning = false;  // V^M >= V^max (F^dyn set to 0)
 };
 
 inline constexpr double kEquilibriumTolerance = 1e-9;  // normalized force (units of F_o^M)
@@ -54,8 +54,8 @@ void computeMuscleStates(const Model& model, Data& data);
 namespace detail {
 // The single-muscle kernel behind computeMuscleStates, exposed for constructed cases in tests: the state of
 // a musculotendon of parameters p at length L^MT (m) shortening at V^MT (m/s).
-void computeMusculotendon(const Model& m, const MuscleParameters& p, double mt_length_m,
-                          double mt_shortening_velocity_m_s, MuscleState& out) noexcept;
+void computeMusculotendon(const Model& m, const MuscleParameters& p, double mt_length_m, double mt_shortening_velocity_m_s,
+                          MuscleState& out) noexcept;
 }  // namespace detail
 
 // Musculotendon length at which the fiber sits at L~M = 1 in equilibrium (the thesis' limb boundary).

@@ -13,7 +13,6 @@ enum class Stage : std::uint8_t { Geometry = 0, MuscleState = 1, Forces = 2 };
 void computeForces(const Model& model, Data& data, const FrameTorques& torques, const ForceOptions& options);
 
 // Runs the stages of frame f up to and including `last`.
-void computeFrame(const Model& model, Data& data, const FrameCoordinates& f, Stage last, const FrameTorques& torques,
-                  const ForceOptions& options);
+void computeFrame(const Model& model, Data& data, const FrameCoordinates& f, Stage last, const FrameTorques& torques, const ForceOptions& options);
 
 }  // namespace lemmm

@@ -65,10 +65,11 @@ struct FrameTorques {
 FrameTorques frameTorques(const Trial& trial, std::size_t i) noexcept;
 
 struct PreparedTrial {
-  std::vector<FrameCoordinates> frames;        // joint convention
-  std::array<bool, kNumCoords> speed_derived{}; // true where the speed came from the coordinates
+  std::vector<FrameCoordinates> frames;          // joint convention
+  std::array<bool, kNumCoords> speed_derived{};  // true where the speed came from the coordinates
   [[nodiscard]] bool anySpeedDerived() const noexcept {
-    for (bool b : speed_derived) if (b) return true;
+    for (bool b : speed_derived)
+      if (b) return true;
     return false;
   }
 };

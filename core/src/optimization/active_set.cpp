@@ -62,10 +62,16 @@ bool primalActiveSet(const SepProblem& Pin, double tol, const SolverSettings::Ac
       dmax = std::max(dmax, std::abs(dx[j]));
       if (x[j] + dx[j] < P.l[j]) {
         const double a = (P.l[j] - x[j]) / dx[j];
-        if (a < alpha) { alpha = a; block = j; }
+        if (a < alpha) {
+          alpha = a;
+          block = j;
+        }
       } else if (x[j] + dx[j] > P.u[j]) {
         const double a = (P.u[j] - x[j]) / dx[j];
-        if (a < alpha) { alpha = a; block = j; }
+        if (a < alpha) {
+          alpha = a;
+          block = j;
+        }
       }
     }
     for (Index j = 0; j < n; ++j)
@@ -96,7 +102,10 @@ bool primalActiveSet(const SepProblem& Pin, double tol, const SolverSettings::Ac
       if (w[j] == Free) continue;
       const double red = P.gradient(j, x[j]) - P.A.col(j).dot(lambda);
       const double viol = w[j] == AtLower ? -red : red;
-      if (viol > worst) { worst = viol; release = j; }
+      if (viol > worst) {
+        worst = viol;
+        release = j;
+      }
     }
     if (release < 0) {
       for (Index j = 0; j < n; ++j) xio[j] = std::clamp(x[j] * sc[j], Pin.l[j], Pin.u[j]);

@@ -46,7 +46,10 @@ BvlsResult boundedLeastSquares(const ForceProblem& p, const VarArray& upper, con
       if (an == 0.0) continue;
       const double w = p.A.col(i).head(m).dot(r) / (an * rn);
       const double score = set[i] == Lower ? w : -w;
-      if (score > bestVal) { bestVal = score; best = i; }
+      if (score > bestVal) {
+        bestVal = score;
+        best = i;
+      }
     }
     if (best < 0) break;  // KKT conditions hold
     set[best] = Free;
@@ -75,9 +78,14 @@ BvlsResult boundedLeastSquares(const ForceProblem& p, const VarArray& upper, con
         const Index i = idx[j];
         const double zj = z(j), fj = F[i];
         double a = 1.0;
-        if (zj < 0.0) a = fj / (fj - zj);
-        else if (zj > upper[i]) a = (upper[i] - fj) / (zj - fj);
-        if (a < alpha) { alpha = a; hit = j; }
+        if (zj < 0.0)
+          a = fj / (fj - zj);
+        else if (zj > upper[i])
+          a = (upper[i] - fj) / (zj - fj);
+        if (a < alpha) {
+          alpha = a;
+          hit = j;
+        }
       }
       for (Index j = 0; j < k; ++j) F[idx[j]] += alpha * (z(j) - F[idx[j]]);
       if (hit < 0) break;  // all free variables inside: done with this outer step
@@ -86,8 +94,13 @@ BvlsResult boundedLeastSquares(const ForceProblem& p, const VarArray& upper, con
         const Index i = idx[j];
         const double tolb = st.bound_rel * std::max(1.0, upper[i]);
         if (j == hit || F[i] <= tolb || F[i] >= upper[i] - tolb) {
-          if (F[i] <= 0.5 * upper[i]) { F[i] = 0.0; set[i] = Lower; }
-          else { F[i] = upper[i]; set[i] = Upper; }
+          if (F[i] <= 0.5 * upper[i]) {
+            F[i] = 0.0;
+            set[i] = Lower;
+          } else {
+            F[i] = upper[i];
+            set[i] = Upper;
+          }
         }
       }
       if (idx[hit] == best && set[best] != Free) blocked[best] = true;  // the newcomer bounced straight back: rounding

@@ -41,8 +41,16 @@ bool iterate(Lp& lp, const std::array<double, kMaxCols>& c, const SolverSettings
       double yd = 0.0;  // y . a_j (a plain loop: GCC 12 misreads Eigen's vectorised head(m).dot as out of bounds)
       for (Index i = 0; i < m; ++i) yd += y(i) * lp.A(i, j);
       const double d = c[j] - yd;
-      if (lp.at[j] == At::Lower && d < -epsCost) { enter = j; dir = 1.0; break; }
-      if (lp.at[j] == At::Upper && d > epsCost) { enter = j; dir = -1.0; break; }
+      if (lp.at[j] == At::Lower && d < -epsCost) {
+        enter = j;
+        dir = 1.0;
+        break;
+      }
+      if (lp.at[j] == At::Upper && d > epsCost) {
+        enter = j;
+        dir = -1.0;
+        break;
+      }
     }
     if (enter < 0) return true;  // optimal
     const Eigen::Matrix<double, kMaxRows, 1> w = lp.Binv * lp.A.col(enter);
@@ -52,8 +60,10 @@ bool iterate(Lp& lp, const std::array<double, kMaxCols>& c, const SolverSettings
       const Index bi = lp.basis[i];
       const double rate = dir * w(i);  // basic variable changes by -rate * theta
       double t = std::numeric_limits<double>::infinity();
-      if (rate > epsPivot) t = (lp.x[bi] - lp.lo[bi]) / rate;
-      else if (rate < -epsPivot && std::isfinite(lp.up[bi])) t = (lp.up[bi] - lp.x[bi]) / -rate;
+      if (rate > epsPivot)
+        t = (lp.x[bi] - lp.lo[bi]) / rate;
+      else if (rate < -epsPivot && std::isfinite(lp.up[bi]))
+        t = (lp.up[bi] - lp.x[bi]) / -rate;
       t = std::max(t, 0.0);
       if (t < theta || (t == theta && leave >= 0 && lp.basis[i] < lp.basis[leave])) {
         theta = t;
@@ -135,8 +145,10 @@ bool simplexSepSolver(const SepProblem& P, const SolverSettings& settings, VarAr
   for (Index k = 0; k < nStruct; ++k) {
     const Index o = origin[k];
     const double v = lp.x[k];
-    if (o >= 0) xout[o] += v + (std::isfinite(P.l[o]) ? P.l[o] : 0.0);
-    else xout[-1 - o] -= v;
+    if (o >= 0)
+      xout[o] += v + (std::isfinite(P.l[o]) ? P.l[o] : 0.0);
+    else
+      xout[-1 - o] -= v;
   }
   return true;
 }

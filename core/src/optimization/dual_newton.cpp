@@ -52,8 +52,7 @@ bool fitMultipliers(const SepProblem& P, const VarArray& x, Vec6& lambda) {
 
 }  // namespace
 
-DualResult solveDual(const SepProblem& P, double tol, int max_iterations, const Vec6* lambda0,
-                     const SolverSettings::DualNewton& st) noexcept {
+DualResult solveDual(const SepProblem& P, double tol, int max_iterations, const Vec6* lambda0, const SolverSettings::DualNewton& st) noexcept {
   DualResult res;
   const Index m = P.m;
   Vec6 lambda = Vec6::Zero();
@@ -141,8 +140,7 @@ DualResult solveDual(const SepProblem& P, double tol, int max_iterations, const 
 // For p != 2 the dual is far from quadratic (for p = 10 the forces go as s^(1/9)), so Newton starts from
 // the p = 2 problem with the same scales and follows the exponent in steps of at most continuation_step,
 // refitting the multipliers at each step.
-DualResult solveDualContinuation(const SepProblem& Pin, double tol, int iterations, const SolverSettings::DualNewton& st,
-                                 int& total) {
+DualResult solveDualContinuation(const SepProblem& Pin, double tol, int iterations, const SolverSettings::DualNewton& st, int& total) {
   if (Pin.p == 2.0 || Pin.m == 0) {
     const DualResult d = solveDual(Pin, tol, iterations, nullptr, st);
     total += d.iterations;
@@ -164,8 +162,10 @@ DualResult solveDualContinuation(const SepProblem& Pin, double tol, int iteratio
   const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(P.p - 2.0) / st.continuation_step)));
   for (int k = 1; k <= steps; ++k) {
     const bool last = k == steps;
-    if (last) Q = P;
-    else withExponent(2.0 + (P.p - 2.0) * k / steps);
+    if (last)
+      Q = P;
+    else
+      withExponent(2.0 + (P.p - 2.0) * k / steps);
     Vec6 lambda0;
     const bool warm = fitMultipliers(Q, d.x, lambda0);
     d = solveDual(Q, last ? tol : std::max(tol, st.continuation_tolerance), iterations, warm ? &lambda0 : nullptr, st);

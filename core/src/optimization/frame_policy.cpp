@@ -22,8 +22,7 @@ std::string_view toString(FrameStatus s) noexcept {
   return "solver_failure";
 }
 
-void buildForceProblem(const Model& model, const Data& d, const FrameTorques& torques, const Criterion& criterion,
-                       ForceProblem& out) noexcept {
+void buildForceProblem(const Model& model, const Data& d, const FrameTorques& torques, const Criterion& criterion, ForceProblem& out) noexcept {
   out.rows = 0;
   for (int q = 0; q < kNumTorqueCoords; ++q)
     if (torques.given[q]) {
@@ -52,8 +51,10 @@ void scatter(const SepProblem& P, const std::array<int, kMaxVars>& var, const Va
   s.force_N.fill(0.0);
   s.reserve_torque_Nm.fill(0.0);
   for (Index j = 0; j < P.n; ++j) {
-    if (var[j] >= 0) s.force_N[var[j]] = x[j];
-    else s.reserve_torque_Nm[-1 - var[j]] = x[j];
+    if (var[j] >= 0)
+      s.force_N[var[j]] = x[j];
+    else
+      s.reserve_torque_Nm[-1 - var[j]] = x[j];
   }
 }
 
@@ -75,8 +76,7 @@ void finishSolution(const ForceProblem& fp, const ForceOptions& o, double p, For
   if (o.criterion.type == CriterionType::MinMax) s.objective = s.max_activation;
 }
 
-void solveInfeasible(const ForceProblem& fp, const ForceOptions& o, double p, const BvlsResult& bv, SepSolver solver,
-                     ForceSolution& s) {
+void solveInfeasible(const ForceProblem& fp, const ForceOptions& o, double p, const BvlsResult& bv, SepSolver solver, ForceSolution& s) {
   Vec6 normal = Vec6::Zero();
   for (int r = 0; r < fp.rows; ++r) normal(r) = fp.torque_Nm[r] - bv.achieved[r];
   int it = 0;
@@ -88,8 +88,8 @@ void solveInfeasible(const ForceProblem& fp, const ForceOptions& o, double p, co
 // Muscles whose moment-arm column has a positive component along `normal` are at their upper bound,
 // negative at zero, and the rest (the face's generators) are free. The free muscles' constraint is
 // projected onto the span of their columns, where `target` is interior, so the reduced problem is regular.
-bool solveOnFace(const ForceProblem& fp, const VarArray& upper, double p, const std::array<double, kMaxRows>& target,
-                 const Vec6& normal, const ForceOptions& o, SepSolver solver, ForceSolution& s, int& iterations) {
+bool solveOnFace(const ForceProblem& fp, const VarArray& upper, double p, const std::array<double, kMaxRows>& target, const Vec6& normal,
+                 const ForceOptions& o, SepSolver solver, ForceSolution& s, int& iterations) {
   const Index m = fp.rows;
   const double nn = normal.head(m).norm();
   double amax = 0.0;
@@ -104,9 +104,14 @@ bool solveOnFace(const ForceProblem& fp, const VarArray& upper, double p, const 
   for (int i = 0; i < fp.muscles; ++i) {
     if (!(upper[i] > 0.0)) continue;
     const double g = fp.A.col(i).head(m).dot(normal.head(m));
-    if (g > tolg) s.force_N[i] = upper[i];
-    else if (g < -tolg) s.force_N[i] = 0.0;
-    else { freeIdx[nf++] = i; continue; }
+    if (g > tolg)
+      s.force_N[i] = upper[i];
+    else if (g < -tolg)
+      s.force_N[i] = 0.0;
+    else {
+      freeIdx[nf++] = i;
+      continue;
+    }
     rhs -= fp.A.col(i).head(m) * s.force_N[i];
   }
   iterations = 0;
@@ -149,8 +154,8 @@ void solveFrameWith(const ForceProblem& fp, const ForceOptions& o, SepSolver sol
   if (dual) {
     // Fast path: a few dual Newton iterations settle almost every frame (3-6 for p = 2 on the bundled trial);
     // one that needs more is first checked for feasibility.
-    d = solveDualContinuation(P, st.torque_tolerance_Nm, P.p == 2.0 ? st.dual.fast_iterations_quadratic : st.dual.fast_iterations,
-                              st.dual, s.iterations);
+    d = solveDualContinuation(P, st.torque_tolerance_Nm, P.p == 2.0 ? st.dual.fast_iterations_quadratic : st.dual.fast_iterations, st.dual,
+                              s.iterations);
     if (d.converged) {
       scatter(P, var, d.x, s);
       s.status = FrameStatus::Optimal;
@@ -207,13 +212,18 @@ void solveForces(const ForceProblem& fp, const ForceOptions& o, ForceSolution& s
   s = ForceSolution{};
   const bool minmax = o.criterion.type == CriterionType::MinMax;
   if (o.solver == SolverKind::Ipopt) {
-    if (minmax) detail::solveMinMaxWithIpopt(fp, o, s);
-    else detail::solveFrameWith(fp, o, detail::ipoptSepSolver, s);
+    if (minmax)
+      detail::solveMinMaxWithIpopt(fp, o, s);
+    else
+      detail::solveFrameWith(fp, o, detail::ipoptSepSolver, s);
     return;
   }
-  if (minmax) detail::solveMinMax(fp, o, s);
-  else if (o.criterion.exponent == 1.0) detail::solveFrameWith(fp, o, detail::simplexSepSolver, s);
-  else detail::solveFrameWith(fp, o, detail::dualSepSolver, s);
+  if (minmax)
+    detail::solveMinMax(fp, o, s);
+  else if (o.criterion.exponent == 1.0)
+    detail::solveFrameWith(fp, o, detail::simplexSepSolver, s);
+  else
+    detail::solveFrameWith(fp, o, detail::dualSepSolver, s);
 }
 
 }  // namespace lemmm

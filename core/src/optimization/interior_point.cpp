@@ -25,8 +25,16 @@ bool interiorPoint(const SepProblem& Pin, double tol, const SolverSettings& sett
   auto barrier = [&](Index j, double mu, double& g, double& h) {
     g = P.gradient(j, x[j]);
     h = P.curvature(j, std::max(std::abs(x[j]), kTiny));
-    if (std::isfinite(P.l[j])) { const double d = x[j] - P.l[j]; g -= mu / d; h += mu / (d * d); }
-    if (std::isfinite(P.u[j])) { const double d = P.u[j] - x[j]; g += mu / d; h += mu / (d * d); }
+    if (std::isfinite(P.l[j])) {
+      const double d = x[j] - P.l[j];
+      g -= mu / d;
+      h += mu / (d * d);
+    }
+    if (std::isfinite(P.u[j])) {
+      const double d = P.u[j] - x[j];
+      g += mu / d;
+      h += mu / (d * d);
+    }
     h = std::max(h, kTiny);
   };
   double mu = st.initial_barrier;
@@ -74,8 +82,7 @@ bool interiorPoint(const SepProblem& Pin, double tol, const SolverSettings& sett
   iterations += more;
   if (!ok) {  // the barrier's own point may already be optimal
     const KktReport k = kktReport(Pin, xio, st.kkt_bound_rel);
-    ok = k.max_torque_residual_Nm <= settings.dual.stall_factor * tol && k.stationarity <= st.kkt_rel &&
-         k.complementarity <= st.kkt_rel;
+    ok = k.max_torque_residual_Nm <= settings.dual.stall_factor * tol && k.stationarity <= st.kkt_rel && k.complementarity <= st.kkt_rel;
   }
   return ok;
 }

@@ -47,9 +47,15 @@ class SeparableNlp final : public Ipopt::TNLP {
       xl[j] = std::isfinite(P_.l[j]) ? P_.l[j] : -kInf;
       xu[j] = std::isfinite(P_.u[j]) ? P_.u[j] : kInf;
     }
-    if (epi_) { xl[n - 1] = 0.0; xu[n - 1] = 1.0; }
+    if (epi_) {
+      xl[n - 1] = 0.0;
+      xu[n - 1] = 1.0;
+    }
     for (IpIndex r = 0; r < m_; ++r) gl[r] = gu[r] = P_.b(r);
-    for (IpIndex r = m_; r < m; ++r) { gl[r] = -kInf; gu[r] = 0.0; }
+    for (IpIndex r = m_; r < m; ++r) {
+      gl[r] = -kInf;
+      gu[r] = 0.0;
+    }
     return true;
   }
   bool get_starting_point(IpIndex n, bool init_x, Number* x0, bool, Number*, Number*, IpIndex, bool, Number*) override {
@@ -60,14 +66,20 @@ class SeparableNlp final : public Ipopt::TNLP {
     return true;
   }
   bool eval_f(IpIndex n, const Number* xv, bool, Number& f) override {
-    if (epi_) { f = xv[n - 1]; return true; }
+    if (epi_) {
+      f = xv[n - 1];
+      return true;
+    }
     f = 0.0;
     for (IpIndex j = 0; j < n_; ++j) f += P_.cost(j, xv[j]);
     return true;
   }
   bool eval_grad_f(IpIndex n, const Number* xv, bool, Number* g) override {
     for (IpIndex j = 0; j < n; ++j) g[j] = 0.0;
-    if (epi_) { g[n - 1] = 1.0; return true; }
+    if (epi_) {
+      g[n - 1] = 1.0;
+      return true;
+    }
     for (IpIndex j = 0; j < n_; ++j) {
       const double a = std::abs(xv[j]), s = xv[j] < 0.0 ? -1.0 : 1.0;
       g[j] = P_.p * P_.c[j] * (P_.p == 2.0 ? a : std::pow(a, P_.p - 1.0)) * s;
@@ -88,25 +100,39 @@ class SeparableNlp final : public Ipopt::TNLP {
     IpIndex k = 0;
     if (!values) {
       for (IpIndex r = 0; r < m_; ++r)
-        for (IpIndex j = 0; j < n_; ++j) { iRow[k] = r; jCol[k] = j; ++k; }
+        for (IpIndex j = 0; j < n_; ++j) {
+          iRow[k] = r;
+          jCol[k] = j;
+          ++k;
+        }
       if (epi_)
         for (IpIndex j = 0; j < n_; ++j) {
-          iRow[k] = m_ + j; jCol[k] = j; ++k;
-          iRow[k] = m_ + j; jCol[k] = n - 1; ++k;
+          iRow[k] = m_ + j;
+          jCol[k] = j;
+          ++k;
+          iRow[k] = m_ + j;
+          jCol[k] = n - 1;
+          ++k;
         }
       return true;
     }
     for (IpIndex r = 0; r < m_; ++r)
       for (IpIndex j = 0; j < n_; ++j) values[k++] = P_.A(r, j);
     if (epi_)
-      for (IpIndex j = 0; j < n_; ++j) { values[k++] = 1.0; values[k++] = -P_.u[j]; }
+      for (IpIndex j = 0; j < n_; ++j) {
+        values[k++] = 1.0;
+        values[k++] = -P_.u[j];
+      }
     return true;
   }
-  bool eval_h(IpIndex, const Number* xv, bool, Number obj_factor, IpIndex, const Number*, bool, IpIndex, IpIndex* iRow,
-              IpIndex* jCol, Number* values) override {
+  bool eval_h(IpIndex, const Number* xv, bool, Number obj_factor, IpIndex, const Number*, bool, IpIndex, IpIndex* iRow, IpIndex* jCol,
+              Number* values) override {
     if (epi_) return true;
     if (!values) {
-      for (IpIndex j = 0; j < n_; ++j) { iRow[j] = j; jCol[j] = j; }
+      for (IpIndex j = 0; j < n_; ++j) {
+        iRow[j] = j;
+        jCol[j] = j;
+      }
       return true;
     }
     for (IpIndex j = 0; j < n_; ++j) {
@@ -116,9 +142,8 @@ class SeparableNlp final : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn st, IpIndex n, const Number* xv, const Number*, const Number*, IpIndex,
-                         const Number*, const Number*, Number, const Ipopt::IpoptData* ip_data,
-                         Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn st, IpIndex n, const Number* xv, const Number*, const Number*, IpIndex, const Number*, const Number*,
+                         Number, const Ipopt::IpoptData* ip_data, Ipopt::IpoptCalculatedQuantities*) override {
     status = st;
     for (IpIndex j = 0; j < n; ++j) x[j] = xv[j];
     if (ip_data) iterations = ip_data->iter_count();
@@ -131,8 +156,7 @@ class SeparableNlp final : public Ipopt::TNLP {
   double floor_;
 };
 
-bool runIpopt(const SepProblem& P, bool epigraph, const SolverSettings::Ipopt& settings, std::array<double, kMaxVars + 1>& x,
-              int& iterations) {
+bool runIpopt(const SepProblem& P, bool epigraph, const SolverSettings::Ipopt& settings, std::array<double, kMaxVars + 1>& x, int& iterations) {
   Ipopt::SmartPtr<SeparableNlp> nlp = new SeparableNlp(P, epigraph, settings.hessian_floor);
   std::lock_guard<std::mutex> lock(ipoptMutex());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -159,8 +183,7 @@ bool runIpopt(const SepProblem& P, bool epigraph, const SolverSettings::Ipopt& s
   iterations = static_cast<int>(nlp->iterations);
   // "Search direction becoming too small": the iterate no longer changes at machine precision, which for
   // these convex problems happens at the optimum just above tol (callers check torques and agreement).
-  return st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level ||
-         st == Ipopt::Search_Direction_Becomes_Too_Small;
+  return st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level || st == Ipopt::Search_Direction_Becomes_Too_Small;
 }
 
 }  // namespace

@@ -24,8 +24,14 @@ void SepProblem::minimizer(Index j, double s, double& x, double& dxds) const noe
     xj = s > 0.0 ? mag : -mag;
     d = mag / ((p - 1.0) * std::abs(s));
   }
-  if (xj <= l[j]) { xj = l[j]; d = (p == 2.0 && s == 0.0 && l[j] == 0.0) ? d : 0.0; }
-  if (xj >= u[j]) { xj = u[j]; d = 0.0; }
+  if (xj <= l[j]) {
+    xj = l[j];
+    d = (p == 2.0 && s == 0.0 && l[j] == 0.0) ? d : 0.0;
+  }
+  if (xj >= u[j]) {
+    xj = u[j];
+    d = 0.0;
+  }
   x = xj;
   dxds = d;
 }
@@ -35,13 +41,9 @@ double SepProblem::cost(Index j, double x) const noexcept {
   return c[j] * (p == 2.0 ? ax * ax : std::pow(ax, p));
 }
 
-double SepProblem::gradient(Index j, double x) const noexcept {
-  return p * c[j] * std::pow(std::abs(x), p - 1.0) * (x < 0.0 ? -1.0 : 1.0);
-}
+double SepProblem::gradient(Index j, double x) const noexcept { return p * c[j] * std::pow(std::abs(x), p - 1.0) * (x < 0.0 ? -1.0 : 1.0); }
 
-double SepProblem::curvature(Index j, double abs_x) const noexcept {
-  return p * (p - 1.0) * c[j] * std::pow(abs_x, p - 2.0);
-}
+double SepProblem::curvature(Index j, double abs_x) const noexcept { return p * (p - 1.0) * c[j] * std::pow(abs_x, p - 2.0); }
 
 double SepProblem::torqueResidual(const VarArray& x) const noexcept {
   double worst = 0.0;
@@ -53,8 +55,7 @@ double SepProblem::torqueResidual(const VarArray& x) const noexcept {
   return worst;
 }
 
-void makeSeparable(const ForceProblem& fp, const ForceOptions& o, const VarArray& upper, double p, SepProblem& P,
-                   std::array<int, kMaxVars>& var) {
+void makeSeparable(const ForceProblem& fp, const ForceOptions& o, const VarArray& upper, double p, SepProblem& P, std::array<int, kMaxVars>& var) {
   P = SepProblem{};
   P.m = fp.rows;
   P.p = p;
@@ -144,9 +145,12 @@ KktReport kktReport(const SepProblem& P, const VarArray& x, double bound_rel) {
     double al = 0.0;
     for (Index q = 0; q < m; ++q) al += P.A(q, j) * lambda(q);
     const double red = (g[j] - al) / gmax;  // reduced gradient, relative
-    if (where[j] == 0) k.stationarity = std::max(k.stationarity, std::abs(red));
-    else if (where[j] < 0) k.complementarity = std::max(k.complementarity, -red);
-    else k.complementarity = std::max(k.complementarity, red);
+    if (where[j] == 0)
+      k.stationarity = std::max(k.stationarity, std::abs(red));
+    else if (where[j] < 0)
+      k.complementarity = std::max(k.complementarity, -red);
+    else
+      k.complementarity = std::max(k.complementarity, red);
   }
   return k;
 }
@@ -166,8 +170,7 @@ KktReport checkKkt(const ForceProblem& fp, const Criterion& c, const ForceSoluti
   for (Eigen::Index j = 0; j < P.n; ++j) x[j] = var[j] >= 0 ? s.force_N[var[j]] : s.reserve_torque_Nm[-1 - var[j]];
   KktReport k = detail::kktReport(P, x, o.settings.interior_point.kkt_bound_rel);
   // The muscles the separable form leaves out (F^dyn = 0) must carry no force.
-  for (int i = 0; i < fp.muscles; ++i)
-    k.max_bound_violation_N = std::max({k.max_bound_violation_N, -s.force_N[i], s.force_N[i] - fp.upper_N[i]});
+  for (int i = 0; i < fp.muscles; ++i) k.max_bound_violation_N = std::max({k.max_bound_violation_N, -s.force_N[i], s.force_N[i] - fp.upper_N[i]});
   return k;
 }
 

@@ -42,8 +42,7 @@ struct SepProblem {
 
 // The separable form of a frame: muscles with F^dyn > 0 (bounds `upper`), weights 1/d_i^p, and the reserves
 // when enabled. var[j] is the muscle of variable j, or -1 - row for a reserve.
-void makeSeparable(const ForceProblem& fp, const ForceOptions& o, const VarArray& upper, double p, SepProblem& P,
-                   std::array<int, kMaxVars>& var);
+void makeSeparable(const ForceProblem& fp, const ForceOptions& o, const VarArray& upper, double p, SepProblem& P, std::array<int, kMaxVars>& var);
 
 // The same problem in scaled variables y_j = x_j / s_j, with s_j the upper bound (F^dyn) of a muscle and
 // the optimal torque of a reserve (activations of order one, weights c_j s_j^p of order one), rows scaled to
@@ -67,11 +66,9 @@ struct DualResult {
 };
 // Dual Newton (dual_newton.cpp): maximise the concave dual psi(lambda) = lambda.b + sum_i min_x (c|x|^p -
 // (a_i.lambda) x) by Newton steps on its gradient b - A x(lambda) with Armijo backtracking.
-DualResult solveDual(const SepProblem& P, double tol, int max_iterations, const Vec6* lambda0,
-                     const SolverSettings::DualNewton& s) noexcept;
+DualResult solveDual(const SepProblem& P, double tol, int max_iterations, const Vec6* lambda0, const SolverSettings::DualNewton& s) noexcept;
 // solveDual for any exponent p > 1, by continuation in p from p = 2 (adds the iterations to `total`).
-DualResult solveDualContinuation(const SepProblem& P, double tol, int iterations, const SolverSettings::DualNewton& s,
-                                 int& total);
+DualResult solveDualContinuation(const SepProblem& P, double tol, int iterations, const SolverSettings::DualNewton& s, int& total);
 
 // Primal active-set Newton method from a starting point x (the dual's last iterate); fills x.
 bool primalActiveSet(const SepProblem& P, double tol, const SolverSettings::ActiveSet& s, VarArray& x, int& iterations);
@@ -97,11 +94,10 @@ bool ipoptSepSolver(const SepProblem& P, const SolverSettings& s, VarArray& x, i
 // ------------------------------------------------------------------------ the frame policy's pieces
 // Forces that achieve `target` (a point on the boundary of the achievable set) and minimise the criterion
 // there; `normal` is an outward normal of the supporting hyperplane at `target` (frame_policy.cpp).
-bool solveOnFace(const ForceProblem& fp, const VarArray& upper, double p, const std::array<double, kMaxRows>& target,
-                 const Vec6& normal, const ForceOptions& o, SepSolver solver, ForceSolution& s, int& iterations);
+bool solveOnFace(const ForceProblem& fp, const VarArray& upper, double p, const std::array<double, kMaxRows>& target, const Vec6& normal,
+                 const ForceOptions& o, SepSolver solver, ForceSolution& s, int& iterations);
 // Infeasible frame: the nearest achievable torque T* (bv), then the criterion's forces on its face.
-void solveInfeasible(const ForceProblem& fp, const ForceOptions& o, double p, const BvlsResult& bv, SepSolver solver,
-                     ForceSolution& s);
+void solveInfeasible(const ForceProblem& fp, const ForceOptions& o, double p, const BvlsResult& bv, SepSolver solver, ForceSolution& s);
 // The whole frame with a given separable solver: feasible frames directly, infeasible ones through the
 // nearest achievable torque and its face.
 void solveFrameWith(const ForceProblem& fp, const ForceOptions& o, SepSolver solver, ForceSolution& s);

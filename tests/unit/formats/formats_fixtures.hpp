@@ -22,8 +22,8 @@ inline std::string readFixture(const std::string& relative) {
 
 // Runs f, which must throw a FormatError at part/line/column whose message contains `words`; returns
 // the error's what() (empty if it did not throw one).
-inline std::string expectFormatError(const std::function<void()>& f, const std::string& part, std::size_t line,
-                                     std::size_t column, const std::string& words) {
+inline std::string expectFormatError(const std::function<void()>& f, const std::string& part, std::size_t line, std::size_t column,
+                                     const std::string& words) {
   try {
     f();
   } catch (const FormatError& e) {

@@ -63,8 +63,8 @@ TEST(StorageReader, ReadsTheIdFixtureWithItsFloatNoiseTimes) {
 }
 
 TEST(StorageReader, CrlfTrailingBlanksAndBlankEndLinesReadAsTheLfFile) {
-  for (const auto& [lf, crlf] : {std::pair{"opensim/gait2392_ik.mot", "opensim/gait2392_ik_crlf.mot"},
-                                 std::pair{"opensim/gait2392_id.sto", "opensim/gait2392_id_crlf.sto"}}) {
+  for (const auto& [lf, crlf] :
+       {std::pair{"opensim/gait2392_ik.mot", "opensim/gait2392_ik_crlf.mot"}, std::pair{"opensim/gait2392_id.sto", "opensim/gait2392_id_crlf.sto"}}) {
     const StorageTable a = readStorage(readFixture(lf), "a");
     const StorageTable b = readStorage(readFixture(crlf), "b");
     ASSERT_NE(readFixture(crlf).find("\r\n"), std::string::npos) << crlf;
@@ -118,9 +118,21 @@ TEST(StorageReader, TheFastPathGivesFromCharsDoublesBitForBit) {
   // Plain decimals take a fast path (m / 10^d, formats/src/text.hpp); the others std::from_chars. Seeded
   // random decimals of 1-20 digits with 0-24 decimals, and the path's edges, must read as from_chars reads
   // them.
-  std::vector<std::string> texts = {"9007199254740992", "9007199254740993", "0.9007199254740993", "1234567890123456789",
-                                    "12345678901234567890", "0.0000000000000000000001", "0.00000000000000000000001",
-                                    "-0.0", "0", ".5", "5.", "-.25", "+7.5", "1e-3", "179769313486231570000000000000"};
+  std::vector<std::string> texts = {"9007199254740992",
+                                    "9007199254740993",
+                                    "0.9007199254740993",
+                                    "1234567890123456789",
+                                    "12345678901234567890",
+                                    "0.0000000000000000000001",
+                                    "0.00000000000000000000001",
+                                    "-0.0",
+                                    "0",
+                                    ".5",
+                                    "5.",
+                                    "-.25",
+                                    "+7.5",
+                                    "1e-3",
+                                    "179769313486231570000000000000"};
   std::mt19937_64 rng(7);
   for (int i = 0; i < 20000; ++i) {
     const int digits = 1 + static_cast<int>(rng() % 20);
@@ -149,8 +161,8 @@ TEST(StorageReader, TheFastPathGivesFromCharsDoublesBitForBit) {
 // ---- refusals -------------------------------------------------------------------------------------------
 
 TEST(StorageReaderErrors, WhatNamesPartLineAndColumn) {
-  const std::string what = expectFormatError([] { readStorage(small("0\t1\t2\n0.1\t1\t2\n0.2\t3\tabc\n"), "kinetics"); },
-                                             "kinetics", 8, 3, "\"abc\" is not a number");
+  const std::string what =
+      expectFormatError([] { readStorage(small("0\t1\t2\n0.1\t1\t2\n0.2\t3\tabc\n"), "kinetics"); }, "kinetics", 8, 3, "\"abc\" is not a number");
   EXPECT_EQ(what, "kinetics: line 8, column 3: \"abc\" is not a number");
 }
 
@@ -160,8 +172,7 @@ TEST(StorageReaderErrors, EmptyText) {
 }
 
 TEST(StorageReaderErrors, NoEndheader) {
-  expectFormatError([] { readStorage("Coordinates\nversion=1\nnRows=2\ntime\tx\n0\t1\n", "kinematics"); }, "kinematics", 5, 0,
-                    "no endheader");
+  expectFormatError([] { readStorage("Coordinates\nversion=1\nnRows=2\ntime\tx\n0\t1\n", "kinematics"); }, "kinematics", 5, 0, "no endheader");
 }
 
 TEST(StorageReaderErrors, NoColumnNamesOrNoRows) {
@@ -174,8 +185,8 @@ TEST(StorageReaderErrors, FirstColumnMustBeTime) {
 }
 
 TEST(StorageReaderErrors, RepeatedColumnName) {
-  expectFormatError([] { readStorage(small("0\t1\t2\t3\n", "time\tknee_angle_r\tx\tknee_angle_r"), "kinematics"); }, "kinematics", 5,
-                    4, "\"knee_angle_r\" repeats column 2");
+  expectFormatError([] { readStorage(small("0\t1\t2\t3\n", "time\tknee_angle_r\tx\tknee_angle_r"), "kinematics"); }, "kinematics", 5, 4,
+                    "\"knee_angle_r\" repeats column 2");
 }
 
 TEST(StorageReaderErrors, NonFiniteAndOutOfRange) {
@@ -199,10 +210,10 @@ TEST(StorageReaderErrors, TimeMustIncreaseStrictly) {
 }
 
 TEST(StorageReaderErrors, CountsThatDisagreeWithTheData) {
-  expectFormatError([] { readStorage("Coordinates\nversion=1\nnRows=3\nnColumns=2\nendheader\ntime\tx\n0\t1\n1\t2\n", "kinematics"); },
-                    "kinematics", 3, 0, "nRows=3 but the file has 2 data rows");
-  expectFormatError([] { readStorage("Coordinates\nversion=1\nnRows=2\nnColumns=3\nendheader\ntime\tx\n0\t1\n1\t2\n", "kinematics"); },
-                    "kinematics", 4, 0, "nColumns=3 but the row of column names (line 6) names 2 columns");
+  expectFormatError([] { readStorage("Coordinates\nversion=1\nnRows=3\nnColumns=2\nendheader\ntime\tx\n0\t1\n1\t2\n", "kinematics"); }, "kinematics",
+                    3, 0, "nRows=3 but the file has 2 data rows");
+  expectFormatError([] { readStorage("Coordinates\nversion=1\nnRows=2\nnColumns=3\nendheader\ntime\tx\n0\t1\n1\t2\n", "kinematics"); }, "kinematics",
+                    4, 0, "nColumns=3 but the row of column names (line 6) names 2 columns");
   expectFormatError([] { readStorage("n\nnRows=two\nendheader\ntime\n0\n", "p"); }, "p", 2, 0, "nRows \"two\" is not a count");
   expectFormatError([] { readStorage("n\nnRows=1\nnRows=1\nendheader\ntime\n0\n", "p"); }, "p", 3, 0, "given twice (also line 2)");
 }

@@ -59,13 +59,14 @@ TEST(StorageWriter, RoundTripOfAwkwardDoublesIsExact) {
   // Seeded random bit patterns (finite), the extremes, negative zero and subnormals.
   std::mt19937_64 rng(20240611);
   std::vector<double> values;
-  const std::vector<double> special = {-0.0, 0.0, 5e-324, -2.2250738585072014e-308, 1.7976931348623157e308, 0.1, 1.0 / 3.0,
-                                       -123456789.123456789, 1e-7, 0.39999934};
+  const std::vector<double> special = {
+      -0.0, 0.0, 5e-324, -2.2250738585072014e-308, 1.7976931348623157e308, 0.1, 1.0 / 3.0, -123456789.123456789, 1e-7, 0.39999934};
   for (std::size_t r = 0; r < 500; ++r) {
     values.push_back(static_cast<double>(r) * 0.01);  // time
     for (int c = 0; c < 3; ++c) {
       double v = 0.0;
-      do v = std::bit_cast<double>(rng()); while (!std::isfinite(v));
+      do v = std::bit_cast<double>(rng());
+      while (!std::isfinite(v));
       values.push_back(r < special.size() && c == 0 ? special[r] : v);
     }
   }

@@ -20,7 +20,7 @@ const ThesisOutputSeries& series(std::string_view file) {
 
 TEST(ThesisOutput, TheSixteenFilesOfSubroutineOutput) {
   // Subroutine Output's Open statements (seed lines 1397-1425), each file once.
-  const std::set<std::string_view> expected = {"Lmt", "Vmt", "Lm", "Lt", "Vm", "theta", "Fm", "Ft",
+  const std::set<std::string_view> expected = {"Lmt",  "Vmt",   "Lm",     "Lt",     "Vm",     "theta",  "Fm",     "Ft",
                                                "Fdyn", "MForc", "MAhipx", "MAhipy", "MAhipz", "MAknee", "MAankz", "MAankx"};
   std::set<std::string_view> files;
   for (const auto& s : kThesisOutputSeries) EXPECT_TRUE(files.insert(s.file).second) << s.file;
@@ -29,15 +29,15 @@ TEST(ThesisOutput, TheSixteenFilesOfSubroutineOutput) {
   EXPECT_EQ(series("Vmt").quantity, "mt_shortening_velocity");
   EXPECT_EQ(series("MForc").quantity, "force");
   EXPECT_EQ(series("Fm").quantity, "static_force");
-  EXPECT_EQ(series("theta").quantity, "coordinates");  // the generalized coordinates, not the pennation angle
+  EXPECT_EQ(series("theta").quantity, "coordinates");   // the generalized coordinates, not the pennation angle
   EXPECT_EQ(series("MAankz").component, "ankle_z");     // MAank(i,j,1), paired with Ankmom(i,1) (seed line 1879)
   EXPECT_EQ(series("MAankx").component, "subtalar_x");  // MAank(i,j,2), paired with Ankmom(i,2) (seed line 1878)
 }
 
 TEST(ThesisOutput, QuantitiesAndComponentsAreLemmmsNames) {
-  const std::set<std::string_view> quantities = {"mt_length", "mt_shortening_velocity", "fiber_length", "tendon_length",
-                                                 "fiber_shortening_velocity", "coordinates", "static_force",
-                                                 "tendon_force", "dynamic_force", "force", "moment_vectors"};
+  const std::set<std::string_view> quantities = {
+      "mt_length",    "mt_shortening_velocity", "fiber_length", "tendon_length", "fiber_shortening_velocity", "coordinates", "static_force",
+      "tendon_force", "dynamic_force",          "force",        "moment_vectors"};
   for (const auto& s : kThesisOutputSeries) {
     EXPECT_TRUE(quantities.count(s.quantity)) << s.file << ": " << s.quantity;
     if (s.quantity != "moment_vectors") {
@@ -61,9 +61,7 @@ TEST(ThesisOutput, TheMomentFilesHoldTheMusclesThatCrossTheirJoint) {
       EXPECT_EQ(s.last_muscle, s.file == "theta" ? 0 : 43) << s.file;
       continue;
     }
-    const MomentJoint joint = s.component.starts_with("hip") ? MomentJoint::Hip
-                              : s.component == "knee_z"      ? MomentJoint::Knee
-                                                             : MomentJoint::Ankle;
+    const MomentJoint joint = s.component.starts_with("hip") ? MomentJoint::Hip : s.component == "knee_z" ? MomentJoint::Knee : MomentJoint::Ankle;
     for (const Muscle& mu : m.muscles)
       EXPECT_EQ(mu.hasMomentVector(joint), mu.number >= s.first_muscle && mu.number <= s.last_muscle)
           << s.file << ": muscle " << mu.number << " " << mu.id;

@@ -75,13 +75,38 @@ TEST(TrialAssembly, DegreesAreConvertedAndTheTolerancesAreTight) {
 TEST(TrialAssembly, IgnoredColumnsAreListedKinematicsFirst) {
   const Fixtures f;
   const AssembledTrial a = assembleTrial(f.ik, &f.id);
-  const std::vector<std::string> expected = {
-      "pelvis_tilt", "pelvis_list", "pelvis_rotation", "pelvis_tx", "pelvis_ty", "pelvis_tz", "knee_angle_r_beta",
-      "knee_angle_l_beta", "lumbar_extension", "lumbar_bending", "lumbar_rotation", "arm_flex_r", "arm_add_r",
-      "arm_rot_r", "elbow_flex_r", "pro_sup_r", "arm_flex_l", "arm_add_l", "arm_rot_l", "elbow_flex_l", "pro_sup_l",
-      "pelvis_tilt_moment", "pelvis_list_moment", "pelvis_rotation_moment", "pelvis_tx_force", "pelvis_ty_force",
-      "pelvis_tz_force", "lumbar_extension_moment", "lumbar_bending_moment", "lumbar_rotation_moment",
-      "mtp_angle_r_moment", "mtp_angle_l_moment"};
+  const std::vector<std::string> expected = {"pelvis_tilt",
+                                             "pelvis_list",
+                                             "pelvis_rotation",
+                                             "pelvis_tx",
+                                             "pelvis_ty",
+                                             "pelvis_tz",
+                                             "knee_angle_r_beta",
+                                             "knee_angle_l_beta",
+                                             "lumbar_extension",
+                                             "lumbar_bending",
+                                             "lumbar_rotation",
+                                             "arm_flex_r",
+                                             "arm_add_r",
+                                             "arm_rot_r",
+                                             "elbow_flex_r",
+                                             "pro_sup_r",
+                                             "arm_flex_l",
+                                             "arm_add_l",
+                                             "arm_rot_l",
+                                             "elbow_flex_l",
+                                             "pro_sup_l",
+                                             "pelvis_tilt_moment",
+                                             "pelvis_list_moment",
+                                             "pelvis_rotation_moment",
+                                             "pelvis_tx_force",
+                                             "pelvis_ty_force",
+                                             "pelvis_tz_force",
+                                             "lumbar_extension_moment",
+                                             "lumbar_bending_moment",
+                                             "lumbar_rotation_moment",
+                                             "mtp_angle_r_moment",
+                                             "mtp_angle_l_moment"};
   EXPECT_EQ(a.ignored_columns, expected);
 }
 
@@ -173,16 +198,14 @@ TEST(TrialAssemblyPairing, ExactlyTheToleranceStillPairs) {
   const StorageTable id = kineticsAt({0.4001, 1000.0001});  // each 1e-4 s as printed (not as stored)
   EXPECT_EQ(assembleTrial(ik, &id).sides[0]->torques_Nm[kKneeAngle], (std::vector<double>{100.0, 101.0}));
   const StorageTable far = kineticsAt({0.40011, 1000.0});
-  expectFormatError([&] { assembleTrial(ik, &far); }, "kinetics", 0, 0,
-                    "no row within 1e-4 s of kinematics time 0.4 s (nearest 0.40011 s)");
+  expectFormatError([&] { assembleTrial(ik, &far); }, "kinetics", 0, 0, "no row within 1e-4 s of kinematics time 0.4 s (nearest 0.40011 s)");
 }
 
 TEST(TrialAssemblyPairing, AnUnpairedKinematicsRowNamesBothTimesAndLines) {
   const StorageTable ik = readStorage("x\nendheader\ntime\tknee_angle_r\n0.4\t1\n0.45\t2\n0.5\t3\n", "kinematics");
   const StorageTable id = readStorage("y\nendheader\ntime\tknee_angle_r_moment\n0.4\t1\n0.4567\t2\n0.5\t3\n", "kinetics");
   const std::string what = expectFormatError([&] { assembleTrial(ik, &id); }, "kinetics", 0, 0, "");
-  EXPECT_EQ(what,
-            "kinetics: no row within 1e-4 s of kinematics time 0.45 s, kinematics line 5 (nearest 0.4567 s, kinetics line 5)");
+  EXPECT_EQ(what, "kinetics: no row within 1e-4 s of kinematics time 0.45 s, kinematics line 5 (nearest 0.4567 s, kinetics line 5)");
 }
 
 TEST(TrialAssemblyPairing, KineticsThatCannotBePairedAtAll) {

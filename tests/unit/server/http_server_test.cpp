@@ -166,7 +166,8 @@ TEST_F(LoopbackServer, ServesTheRouteTable) {
 
   const auto metrics = c.Get("/metrics");
   ASSERT_TRUE(metrics);
-  EXPECT_NE(metrics->body.find("lemmm_http_requests_total{route=\"/forces\",status=\"200\"} 2"), std::string::npos) << metrics->body;  // /forces and /v1/forces: one label
+  EXPECT_NE(metrics->body.find("lemmm_http_requests_total{route=\"/forces\",status=\"200\"} 2"), std::string::npos)
+      << metrics->body;  // /forces and /v1/forces: one label
   EXPECT_NE(metrics->body.find("route=\"other\",status=\"404\""), std::string::npos);
 }
 

@@ -52,11 +52,10 @@ TEST(RequestId, GeneratedIdsAreDistinctUuid4Text) {
 
 TEST(Log, JsonStringsEscapeControlsAndReplaceInvalidUtf8) {
   EXPECT_EQ(jsonString("a\"b\\c\n\x01"), "\"a\\\"b\\\\c\\n\\u0001\"");
-  EXPECT_EQ(jsonString("gr\xc3\xbc\xc3\x9f"), "\"gr\xc3\xbc\xc3\x9f\"");              // valid UTF-8 kept
+  EXPECT_EQ(jsonString("gr\xc3\xbc\xc3\x9f"), "\"gr\xc3\xbc\xc3\x9f\"");                                    // valid UTF-8 kept
   EXPECT_EQ(jsonString("\xff/\xc0\xaf/\xed\xa0\x80"), "\"\\ufffd/\\ufffd\\ufffd/\\ufffd\\ufffd\\ufffd\"");  // invalid, overlong, surrogate
-  EXPECT_EQ(jsonString("\xe2\x82"), "\"\\ufffd\\ufffd\"");                             // truncated sequence
-  for (const char* s : {"\xff\xfe", "x\xf4\x90\x80\x80", "\xe2\x82\xac ok"})
-    EXPECT_TRUE(nlohmann::json::accept(jsonString(s))) << s;
+  EXPECT_EQ(jsonString("\xe2\x82"), "\"\\ufffd\\ufffd\"");                                                  // truncated sequence
+  for (const char* s : {"\xff\xfe", "x\xf4\x90\x80\x80", "\xe2\x82\xac ok"}) EXPECT_TRUE(nlohmann::json::accept(jsonString(s))) << s;
 }
 
 // The value of a sample line `name{labels} value` in Prometheus text, or -1.

@@ -42,18 +42,25 @@ TEST(Negotiate, MessagesNameTheQueryParameter) {
             "query parameter quantity: \"force\" is not computed by /geometry");
   EXPECT_EQ(messageOf([] { (void)negotiate(Endpoint::Geometry, "", "csv", "moment_arms", "", ""); }),
             "query parameter coordinate: moment_arms needs ?coordinate= one of the model's coordinates");
-  EXPECT_EQ(messageOf([] { (void)negotiate(Endpoint::Forces, "", "", "force", "", ""); }).rfind("query parameter quantity: applies to the table", 0), 0u);
+  EXPECT_EQ(messageOf([] { (void)negotiate(Endpoint::Forces, "", "", "force", "", ""); }).rfind("query parameter quantity: applies to the table", 0),
+            0u);
 }
 
 TEST(ParseTableChoice, TheCallerNamesTheParameters) {
   const ParameterNames flags{[](std::string_view p) { return "--" + std::string(p); }, [](std::string_view p) { return "--" + std::string(p); }};
   EXPECT_EQ(parseTableChoice(Endpoint::Forces, {"activation", "", ""}, flags).quantity, Quantity::Activation);
   EXPECT_EQ(parseTableChoice(Endpoint::Geometry, {"moment_vectors", "", "knee_z"}, flags).component, 3);
-  EXPECT_EQ(messageOf([&] { (void)parseTableChoice(Endpoint::Geometry, {"moment_vectors", "", ""}, flags); }),
+  EXPECT_EQ(messageOf([&] {
+              (void)parseTableChoice(Endpoint::Geometry, {"moment_vectors", "", ""}, flags);
+            }),
             "--component: moment_vectors needs --component hip_x, hip_y, hip_z, knee_z, ankle_z or subtalar_x");
-  EXPECT_EQ(messageOf([&] { (void)parseTableChoice(Endpoint::Forces, {"state", "", ""}, flags); }),
+  EXPECT_EQ(messageOf([&] {
+              (void)parseTableChoice(Endpoint::Forces, {"state", "", ""}, flags);
+            }),
             "--quantity: state is not a number series: ask for it as JSON");
-  EXPECT_EQ(messageOf([&] { (void)parseTableChoice(Endpoint::Forces, {"force", "knee_angle", ""}, flags); }),
+  EXPECT_EQ(messageOf([&] {
+              (void)parseTableChoice(Endpoint::Forces, {"force", "knee_angle", ""}, flags);
+            }),
             "--coordinate: applies to moment_arms (coordinate) and moment_vectors (component) only");
 }
 

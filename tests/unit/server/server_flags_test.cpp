@@ -29,9 +29,9 @@ Parsed parse(std::vector<std::string> args, std::map<std::string, std::string> e
 
 TEST(ServerFlags, BothSyntaxesSetTheSameFields) {
   const Parsed spaced = parse({"--port", "9001", "--threads", "3", "--shutdown-delay-s", "1.5", "--admin-port", "9002", "--solvers", "dual_newton",
-                            "--cors-origins", "https://a.example,https://b.example", "--ready-queue-threshold", "10"});
+                               "--cors-origins", "https://a.example,https://b.example", "--ready-queue-threshold", "10"});
   const Parsed joined = parse({"--port=9001", "--threads=3", "--shutdown-delay-s=1.5", "--admin-port=9002", "--solvers=dual_newton",
-                            "--cors-origins=https://a.example,https://b.example", "--ready-queue-threshold=10"});
+                               "--cors-origins=https://a.example,https://b.example", "--ready-queue-threshold=10"});
   for (const Parsed* r : {&spaced, &joined}) {
     EXPECT_EQ(r->flags.action, ParsedFlags::Action::Serve) << r->flags.error;
     EXPECT_EQ(r->cfg.port, 9001);
@@ -53,8 +53,9 @@ TEST(ServerFlags, DefaultsAndEnvironmentUnderFlags) {
   EXPECT_DOUBLE_EQ(d.cfg.drain_timeout_s, 30.0);
   EXPECT_EQ(d.cfg.admin_port, 0);
   EXPECT_TRUE(d.cfg.allow_ipopt);
-  const Parsed e = parse({"--port=9100"}, {{"LEMMM_PORT", "9000"}, {"LEMMM_SHUTDOWN_DELAY_S", "0"}, {"LEMMM_SOLVERS", "dual_newton,ipopt"},
-                                        {"LEMMM_AUTH_TOKEN", "s3cret"}});
+  const Parsed e =
+      parse({"--port=9100"},
+            {{"LEMMM_PORT", "9000"}, {"LEMMM_SHUTDOWN_DELAY_S", "0"}, {"LEMMM_SOLVERS", "dual_newton,ipopt"}, {"LEMMM_AUTH_TOKEN", "s3cret"}});
   EXPECT_EQ(e.cfg.port, 9100);  // the flag wins
   EXPECT_DOUBLE_EQ(e.cfg.shutdown_delay_s, 0.0);
   EXPECT_TRUE(e.cfg.allow_ipopt);
@@ -70,9 +71,18 @@ TEST(ServerFlags, ProbeVersionHelpAndRefusals) {
   EXPECT_EQ(p.cfg.port, 9000);
   EXPECT_EQ(parse({"--version"}).flags.action, ParsedFlags::Action::Version);
   EXPECT_EQ(parse({"--help"}).flags.action, ParsedFlags::Action::Help);
-  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
-           {"--port"}, {"--port="}, {"--port=0"}, {"--port", "x"}, {"--nope=1"}, {"port=1"}, {"--threads=-1"}, {"--solvers=ipopt"},
-           {"--solvers=dual_newton,cplex"}, {"--shutdown-delay-s=-1"}, {"--probe=readyz"}, {"--log-requests=maybe"}}) {
+  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{{"--port"},
+                                                                                   {"--port="},
+                                                                                   {"--port=0"},
+                                                                                   {"--port", "x"},
+                                                                                   {"--nope=1"},
+                                                                                   {"port=1"},
+                                                                                   {"--threads=-1"},
+                                                                                   {"--solvers=ipopt"},
+                                                                                   {"--solvers=dual_newton,cplex"},
+                                                                                   {"--shutdown-delay-s=-1"},
+                                                                                   {"--probe=readyz"},
+                                                                                   {"--log-requests=maybe"}}) {
     const Parsed r = parse(bad);
     EXPECT_EQ(r.flags.action, ParsedFlags::Action::Error) << bad[0];
     EXPECT_FALSE(r.flags.error.empty());
@@ -81,10 +91,31 @@ TEST(ServerFlags, ProbeVersionHelpAndRefusals) {
 
 TEST(ServerFlags, HelpListsEveryFlagAndItsVariable) {
   const std::string help = usageText();
-  for (const char* flag : {"port", "host", "admin-port", "model", "emg-timing", "threads", "solvers", "queue-capacity", "ready-queue-threshold",
-                           "connection-threads", "max-body-bytes", "max-inflight-body-bytes", "max-frames", "request-timeout-s",
-                           "read-timeout-s", "keep-alive-requests", "keep-alive-timeout-s", "shutdown-delay-s", "drain-timeout-s",
-                           "auth-token-file", "cors-origins", "log-requests", "probe[=PATH]", "version", "help"})
+  for (const char* flag : {"port",
+                           "host",
+                           "admin-port",
+                           "model",
+                           "emg-timing",
+                           "threads",
+                           "solvers",
+                           "queue-capacity",
+                           "ready-queue-threshold",
+                           "connection-threads",
+                           "max-body-bytes",
+                           "max-inflight-body-bytes",
+                           "max-frames",
+                           "request-timeout-s",
+                           "read-timeout-s",
+                           "keep-alive-requests",
+                           "keep-alive-timeout-s",
+                           "shutdown-delay-s",
+                           "drain-timeout-s",
+                           "auth-token-file",
+                           "cors-origins",
+                           "log-requests",
+                           "probe[=PATH]",
+                           "version",
+                           "help"})
     EXPECT_NE(help.find(std::string("--") + flag + " "), std::string::npos) << flag;
   // Every flag line names its variable, and every variable is one the parser reads.
   // (Lines are split by hand: GCC 12's <regex> trips -Wmaybe-uninitialized under the sanitizers.)

@@ -36,7 +36,7 @@ TEST(Concurrency, ResultsAreIdenticalForAnyThreadCountAndUnderConcurrentRequests
   const std::string refReserves = responseFor(serial, Endpoint::Forces, body2);
   const std::string refState = responseFor(serial, Endpoint::MuscleState, body);
   for (std::size_t threads : {2u, 3u, 8u}) {
-      Engine pool(test::bundledModel(), {}, {threads, 4096});
+    Engine pool(test::bundledModel(), {}, {threads, 4096});
     std::vector<std::thread> clients;
     std::vector<std::string> got(12);
     for (std::size_t c = 0; c < got.size(); ++c)

@@ -44,7 +44,8 @@ std::string yamlCatalogue() {
   y += "        table, which is never expected. Request bodies may have the Content-Encoding " + encodings() + ".\n\n";
   y += "        | type | status | title | when |\n        |---|---|---|---|\n";
   for (const ProblemKindInfo& k : problemKinds())
-    y += "        | `" + problemType(k.kind) + "` | " + std::to_string(k.status) + " | " + std::string(k.title) + " | " + std::string(k.when) + " |\n";
+    y +=
+        "        | `" + problemType(k.kind) + "` | " + std::to_string(k.status) + " | " + std::string(k.title) + " | " + std::string(k.when) + " |\n";
   y += "      type: string\n      enum:\n";
   for (const ProblemKindInfo& k : problemKinds()) y += "        - '" + problemType(k.kind) + "'\n";
   y += "        - about:blank\n";
@@ -66,8 +67,8 @@ std::string markdownCatalogue() {
   std::string m = "| status | type (after `" + std::string(kProblemTypeBase) + "`) | title | when |\n|---|---|---|---|\n";
   for (const ProblemKindInfo& k : problemKinds())
     m += "| " + std::to_string(k.status) + " | `" + std::string(k.slug) + "` | " + std::string(k.title) + " | " + std::string(k.when) + " |\n";
-  m += "\nRequest bodies may have the Content-Encoding " + encodings() + ". Every item of `errors` has a `code`, one of " +
-       codeList() + ":\n\n| code | meaning |\n|---|---|\n";
+  m += "\nRequest bodies may have the Content-Encoding " + encodings() + ". Every item of `errors` has a `code`, one of " + codeList() +
+       ":\n\n| code | meaning |\n|---|---|\n";
   for (const ItemCodeInfo& c : itemCodes()) m += "| `" + std::string(c.name) + "` | " + std::string(c.meaning) + " |\n";
   return m;
 }

@@ -23,11 +23,11 @@ bool hasPointer(const Problem& p, const std::string& ptr) {
   return false;
 }
 
-#define EXPECT_REJECTED(body_, status_, pointer_)                                                   \
-  do {                                                                                                \
-    const Problem p_ = rejection(body_);                                                              \
-    EXPECT_EQ(p_.status, status_);                                                                    \
-    EXPECT_TRUE(hasPointer(p_, pointer_)) << "pointer " << (pointer_) << " missing; got "             \
+#define EXPECT_REJECTED(body_, status_, pointer_)                                                              \
+  do {                                                                                                         \
+    const Problem p_ = rejection(body_);                                                                       \
+    EXPECT_EQ(p_.status, status_);                                                                             \
+    EXPECT_TRUE(hasPointer(p_, pointer_)) << "pointer " << (pointer_) << " missing; got "                      \
                                           << (p_.errors.empty() ? std::string("none") : p_.errors[0].pointer); \
   } while (0)
 
@@ -183,8 +183,7 @@ TEST(Decoder, DegreesAreConvertedOnce) {
 
 TEST(Validator, DuplicateKeysAre422AtTheRepeatedKey) {
   EXPECT_REJECTED(R"({"time": [0, 1], "time": [0, 2]})", 422, "/time");
-  EXPECT_REJECTED(R"({"time": [0, 1], "coordinates": {"knee_angle": [0, 0], "knee_angle": [-1, -1]}})", 422,
-                  "/coordinates/knee_angle");
+  EXPECT_REJECTED(R"({"time": [0, 1], "coordinates": {"knee_angle": [0, 0], "knee_angle": [-1, -1]}})", 422, "/coordinates/knee_angle");
   // The same key in two different objects is not a duplicate.
   EXPECT_EQ(rejection(R"({"time": [0, 1], "coordinates": {"knee_angle": [0, 0]}, "speeds": {"knee_angle": [0, 0]}})").status, 200);
 }
@@ -294,8 +293,7 @@ TEST(Validator, EveryItemHasTheCodeOfItsProblem) {
   EXPECT_EQ(codeAt(R"({"time": [0, 1], "coordinates": {"knee_angle": [0]}})", "/coordinates/knee_angle"), "length_mismatch");
   EXPECT_EQ(codeAt(R"({"time": [0, 1], "coordinates": {"knee_angle": [0, "x"]}})", "/coordinates/knee_angle/1"), "not_a_number");
   EXPECT_EQ(codeAt(R"({"time": [0, 1], "coordinates": {"knee_angle": [0, 3]}})", "/coordinates/knee_angle/1"), "out_of_range");
-  EXPECT_EQ(codeAt(R"({"time": [0], "speeds": {"knee_angle": [2000]}, "coordinates": {"knee_angle": [0]}})", "/speeds/knee_angle/0"),
-            "out_of_range");
+  EXPECT_EQ(codeAt(R"({"time": [0], "speeds": {"knee_angle": [2000]}, "coordinates": {"knee_angle": [0]}})", "/speeds/knee_angle/0"), "out_of_range");
   EXPECT_EQ(codeAt(R"({"time": [0], "coordinates": {"knee_angel": [0]}})", "/coordinates/knee_angel"), "unknown_key");
   EXPECT_EQ(codeAt(R"({"time": [0], "colour": 1})", "/colour"), "unknown_key");
   EXPECT_EQ(codeAt(R"({"time": "0"})", "/time"), "wrong_type");
@@ -304,8 +302,8 @@ TEST(Validator, EveryItemHasTheCodeOfItsProblem) {
   EXPECT_EQ(codeAt(R"({"time": [0, 1], "speeds": {"knee_angle": [0, 0]}})", "/speeds/knee_angle"), "conflict");
   EXPECT_EQ(codeAt(R"({"time": [0], "coordinates": {"knee_angle": [0]}})", "/speeds/knee_angle"), "missing");
   EXPECT_EQ(codeAt(R"({"time": [0, 1]})", "/torques", Endpoint::Forces), "missing");
-  EXPECT_EQ(codeAt(R"({"time": [0], "torques": {"knee_angle": [1]}, "options": {"criterion": {"exponent": 11}}})",
-                   "/options/criterion/exponent", Endpoint::Forces),
+  EXPECT_EQ(codeAt(R"({"time": [0], "torques": {"knee_angle": [1]}, "options": {"criterion": {"exponent": 11}}})", "/options/criterion/exponent",
+                   Endpoint::Forces),
             "out_of_range");
   // Gait events (the core's checkGaitEvents says which kind of problem; the server maps it to the code).
   const std::string legs = R"("time": [0, 1], "coordinates": {"knee_angle": [0, 0]}, )";
@@ -325,7 +323,8 @@ TEST(Validator, ASolverTheServerRefusesIs422AtOptionsSolver) {
   const std::string body = R"({"time": [0], "torques": {"knee_angle": [1]}, "options": {"solver": "ipopt"}, "x": 1})";
   RequestLimits limits;
   EXPECT_NO_THROW(decodeRequest(test::bundledModel(), Endpoint::Forces, R"({"time": [0], "coordinates": {"knee_angle": [0]},
-    "speeds": {"knee_angle": [0]}, "torques": {"knee_angle": [1]}, "options": {"solver": "ipopt"}})", limits));
+    "speeds": {"knee_angle": [0]}, "torques": {"knee_angle": [1]}, "options": {"solver": "ipopt"}})",
+                                limits));
   limits.allow_ipopt = false;
   try {
     decodeRequest(test::bundledModel(), Endpoint::Forces, body, limits);

@@ -53,7 +53,7 @@ TEST(Encoder, StreamedResponseEqualsTheWholeOneInBoundedPieces) {
     return true;
   });
   EXPECT_EQ(joined, whole);
-  EXPECT_GT(pieces, 10u);                  // ~1 MB in ~64 KiB pieces
+  EXPECT_GT(pieces, 10u);                   // ~1 MB in ~64 KiB pieces
   EXPECT_LE(largest, 64u * 1024u + 4096u);  // a piece is flushed as soon as it reaches 64 KiB
   EXPECT_TRUE(json::accept(whole));
   // A sink that refuses (the client went away) stops the writer.

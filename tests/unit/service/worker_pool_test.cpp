@@ -57,7 +57,10 @@ TEST(WorkerPool, ABoundedQueueRefusesWorkWhenFull) {
   std::shared_future<void> gate = release.get_future().share();
   std::atomic<bool> started{false};
   WorkerPool pool(1, 2);  // declared last: joined before the objects its task uses are destroyed
-  ASSERT_TRUE(pool.trySubmit([gate, &started] { started = true; gate.wait(); }));  // gate by value: it outlives this scope in the task
+  ASSERT_TRUE(pool.trySubmit([gate, &started] {
+    started = true;
+    gate.wait();
+  }));  // gate by value: it outlives this scope in the task
   while (!started) std::this_thread::yield();
   EXPECT_TRUE(pool.trySubmit([] {}));
   EXPECT_TRUE(pool.trySubmit([] {}));
@@ -72,8 +75,7 @@ TEST(WorkerPool, ServesConcurrentCallers) {
   std::atomic<long> total{0};
   for (int c = 0; c < 8; ++c)
     callers.emplace_back([&] {
-      for (int r = 0; r < 20; ++r)
-        pool.parallelFor(50, [&](std::size_t b, std::size_t e) { total.fetch_add(static_cast<long>(e - b)); });
+      for (int r = 0; r < 20; ++r) pool.parallelFor(50, [&](std::size_t b, std::size_t e) { total.fetch_add(static_cast<long>(e - b)); });
     });
   for (auto& t : callers) t.join();
   EXPECT_EQ(total.load(), 8L * 20 * 50);

@@ -34,11 +34,11 @@ inline constexpr std::size_t kMaxStorageRows = 1'000'000;
 inline constexpr std::size_t kMaxStorageCells = 20'000'000;  // 160 MB of doubles
 
 struct StorageTable {
-  std::string name;                                          // the title line ("" if there is none)
+  std::string name;                                         // the title line ("" if there is none)
   std::vector<std::pair<std::string, std::string>> header;  // every key=value line, in order, as read
-  std::vector<std::string> notes;                            // the free text lines of the header, trimmed
-  bool in_degrees = false;                                   // inDegrees=yes
-  std::vector<std::string> columns;                          // columns[0] == "time"
+  std::vector<std::string> notes;                           // the free text lines of the header, trimmed
+  bool in_degrees = false;                                  // inDegrees=yes
+  std::vector<std::string> columns;                         // columns[0] == "time"
   std::size_t rows = 0;
   std::vector<double> values;  // row-major: rows * columns.size() values
   // 1-based line of the column names in the text read (0 for a table that was not read): data row r is

@@ -62,7 +62,7 @@ struct ThesisOutputSeries {
   std::string_view quantity;   // lemmm's quantity (the API's name), or "coordinates" for theta
   std::string_view component;  // the moment_vectors key, or ""
   std::string_view unit;
-  int first_muscle;            // 0 for theta
+  int first_muscle;  // 0 for theta
   int last_muscle;
   std::string_view note;
 };
@@ -70,9 +70,8 @@ extern const std::array<ThesisOutputSeries, 16> kThesisOutputSeries;
 
 // theta.out's eight columns: Table 4.3's theta1..theta8 by lemmm's names (theta5 is the patella angle,
 // theta6..8 the joint angles converted from the film angles).
-inline constexpr std::array<std::string_view, 8> kThesisThetaColumns = {
-    "hip_flexion", "hip_adduction", "hip_rotation", "knee_angle", "patella_angle",
-    "ankle_angle", "subtalar_angle", "mtp_angle"};
+inline constexpr std::array<std::string_view, 8> kThesisThetaColumns = {"hip_flexion",   "hip_adduction", "hip_rotation",   "knee_angle",
+                                                                        "patella_angle", "ankle_angle",   "subtalar_angle", "mtp_angle"};
 
 // One thesis output file as CSV: a header row "time,<id>,<id>...", then one line per frame, numbers in
 // their shortest round-trip form; value(m, f) is column m's value at frame f. The thesis' own files have

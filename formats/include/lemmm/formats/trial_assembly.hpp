@@ -31,8 +31,8 @@
 
 namespace lemmm::formats {
 
-using lemmm::Side;  // trial.hpp: one right-leg model for both sides
 using lemmm::index;
+using lemmm::Side;  // trial.hpp: one right-leg model for both sides
 
 // Two times are one frame when they differ by at most this (OpenSim's ID writes 0.39999934 for the IK's
 // 0.4); a difference that prints as 0.0001 counts as within it.
@@ -46,10 +46,10 @@ struct SideSeries {
 };
 
 struct AssembledTrial {
-  std::vector<double> time_s;                  // the kinematics table's times
+  std::vector<double> time_s;                      // the kinematics table's times
   std::array<std::optional<SideSeries>, 2> sides;  // by Side; present when any of its columns is
-  bool suffixed = false;                       // some column had a side suffix
-  std::vector<std::string> ignored_columns;    // the kinematics table's, then the kinetics table's
+  bool suffixed = false;                           // some column had a side suffix
+  std::vector<std::string> ignored_columns;        // the kinematics table's, then the kinetics table's
 };
 
 // The trial of both tables (kinetics may be null). Throws FormatError (parts "kinematics" and

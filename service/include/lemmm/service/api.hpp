@@ -29,10 +29,21 @@ Stage endpointStage(Endpoint e) noexcept;
 
 // Per-muscle quantities a response can carry (`outputs`).
 enum class Quantity {
-  MtLength, MtShorteningVelocity, MomentArms, MomentVectors,                     // geometry
-  FiberLength, TendonLength, TendonStrain, PennationAngle, FiberShorteningVelocity,  // muscle state
-  StaticForce, TendonForce, DynamicForce, State,
-  Force, Activation,                                                           // forces
+  MtLength,
+  MtShorteningVelocity,
+  MomentArms,
+  MomentVectors,  // geometry
+  FiberLength,
+  TendonLength,
+  TendonStrain,
+  PennationAngle,
+  FiberShorteningVelocity,  // muscle state
+  StaticForce,
+  TendonForce,
+  DynamicForce,
+  State,
+  Force,
+  Activation,  // forces
 };
 inline constexpr int kNumQuantities = 15;
 std::string_view quantityName(Quantity q) noexcept;
@@ -43,9 +54,9 @@ std::optional<Quantity> quantityFromName(std::string_view name) noexcept;
 // One leg of a request.
 struct SideRequest {
   Side side = Side::Right;
-  Trial trial;                        // radians inside; every side of a request has the same time
-  std::optional<GaitEvents> events;   // heel strikes and toe-offs (s): gait-cycle percent, stance, EMG timing
-  std::shared_ptr<const Model> model; // the side's model (a scaled subject); null: the server's model
+  Trial trial;                         // radians inside; every side of a request has the same time
+  std::optional<GaitEvents> events;    // heel strikes and toe-offs (s): gait-cycle percent, stance, EMG timing
+  std::shared_ptr<const Model> model;  // the side's model (a scaled subject); null: the server's model
 };
 
 struct Request {
@@ -53,12 +64,12 @@ struct Request {
   // The names carried _r/_l suffixes (OpenSim's): the response suffixes muscle ids and coordinate keys and
   // keys per-frame results by side. Unsuffixed requests (the right leg) answer as they always have.
   bool suffixed = false;
-  std::vector<SideRequest> sides;    // one or two, right first
-  std::vector<Quantity> outputs;     // in canonical order, unique
+  std::vector<SideRequest> sides;  // one or two, right first
+  std::vector<Quantity> outputs;   // in canonical order, unique
   ForceOptions options;
   bool options_given = false;
-  std::optional<Subject> subject;   // scale factors of each side: each side's model is derived (ModelCache)
-  std::vector<std::string> ignored_columns;  // of OpenSim files: columns beyond the model (one warning lists them)
+  std::optional<Subject> subject;                                           // scale factors of each side: each side's model is derived (ModelCache)
+  std::vector<std::string> ignored_columns;                                 // of OpenSim files: columns beyond the model (one warning lists them)
   [[nodiscard]] const Trial& trial() const { return sides.front().trial; }  // the first (or only) side's
   [[nodiscard]] Trial& trial() { return sides.front().trial; }
 };
@@ -79,7 +90,10 @@ struct SeriesSlot {
 
 // Per-frame, per-muscle warning flags of the muscle-state stage.
 enum MuscleFlag : std::uint8_t {
-  kFlagStrain = 1, kFlagVelocity = 2, kFlagUnconverged = 4, kFlagOverstretched = 8,
+  kFlagStrain = 1,
+  kFlagVelocity = 2,
+  kFlagUnconverged = 4,
+  kFlagOverstretched = 8,
 };
 
 // The /forces summary of one frame.
@@ -99,25 +113,23 @@ struct SideResult {
   const Model* model = nullptr;
   PreparedTrial prepared;
   std::vector<double> patella_rad, patella_rad_s;
-  std::vector<double> values;           // slot-major: values[s * frames + i]
-  std::vector<std::uint8_t> flags;      // muscle-major MuscleFlag bits (not for /geometry)
-  std::vector<FrameSummary> summary;    // /forces only
-  int rows = 0;                         // constrained coordinates of /forces (the same for every frame)
+  std::vector<double> values;         // slot-major: values[s * frames + i]
+  std::vector<std::uint8_t> flags;    // muscle-major MuscleFlag bits (not for /geometry)
+  std::vector<FrameSummary> summary;  // /forces only
+  int rows = 0;                       // constrained coordinates of /forces (the same for every frame)
   std::array<int, kNumTorqueCoords> row_coord{};
-  std::vector<double> gait_percent;     // with events: percent of gait cycle per frame
-  std::vector<bool> stance;             // with toe-offs: stance (true) or swing per frame
-  std::optional<EmgConcordance> emg;    // /forces with events and EMG data: predicted timing against EMG
+  std::vector<double> gait_percent;   // with events: percent of gait cycle per frame
+  std::vector<bool> stance;           // with toe-offs: stance (true) or swing per frame
+  std::optional<EmgConcordance> emg;  // /forces with events and EMG data: predicted timing against EMG
 };
 
 struct ComputeResult {
-  Stage last = Stage::Geometry;         // the last stage computed
-  std::size_t frames = 0;               // per side
-  std::vector<SeriesSlot> slots;        // in response order (the same for every side)
-  std::vector<SideResult> sides;        // as the request's
+  Stage last = Stage::Geometry;                 // the last stage computed
+  std::size_t frames = 0;                       // per side
+  std::vector<SeriesSlot> slots;                // in response order (the same for every side)
+  std::vector<SideResult> sides;                // as the request's
   std::shared_ptr<const EmgTiming> emg_timing;  // the EMG data the sides' `emg` compare with, if any
-  [[nodiscard]] const double* series(const SideResult& side, std::size_t slot) const noexcept {
-    return side.values.data() + slot * frames;
-  }
+  [[nodiscard]] const double* series(const SideResult& side, std::size_t slot) const noexcept { return side.values.data() + slot * frames; }
 };
 
 }  // namespace lemmm::service

@@ -26,8 +26,7 @@ namespace lemmm::service {
 // The request's time limit passed before its frames were computed.
 class DeadlineExceeded : public std::runtime_error {
  public:
-  DeadlineExceeded(std::size_t done, std::size_t total)
-      : std::runtime_error("time limit exceeded"), frames_done(done), frames_total(total) {}
+  DeadlineExceeded(std::size_t done, std::size_t total) : std::runtime_error("time limit exceeded"), frames_done(done), frames_total(total) {}
   std::size_t frames_done, frames_total;
 };
 

@@ -33,17 +33,42 @@ class JsonWriter {
  public:
   static constexpr std::size_t kFlushBytes = 64 * 1024;
   explicit JsonWriter(const ResponseSink& sink);
-  void beginObject() { sep(); out_ += '{'; first_ = true; }
-  void endObject() { out_ += '}'; first_ = false; maybeFlush(); }
-  void beginArray() { sep(); out_ += '['; first_ = true; }
-  void endArray() { out_ += ']'; first_ = false; maybeFlush(); }
+  void beginObject() {
+    sep();
+    out_ += '{';
+    first_ = true;
+  }
+  void endObject() {
+    out_ += '}';
+    first_ = false;
+    maybeFlush();
+  }
+  void beginArray() {
+    sep();
+    out_ += '[';
+    first_ = true;
+  }
+  void endArray() {
+    out_ += ']';
+    first_ = false;
+    maybeFlush();
+  }
   void key(std::string_view k);
   void value(double v);  // non-finite values become null (compute() rejects them before they get here)
   void value(int v) { value(static_cast<double>(v)); }
-  void value(std::size_t v) { sep(); out_ += std::to_string(v); }
-  void value(std::string_view s) { sep(); out_ += jsonString(s); }
+  void value(std::size_t v) {
+    sep();
+    out_ += std::to_string(v);
+  }
+  void value(std::string_view s) {
+    sep();
+    out_ += jsonString(s);
+  }
   void value(const char* s) { value(std::string_view(s)); }
-  void value(bool b) { sep(); out_ += b ? "true" : "false"; }
+  void value(bool b) {
+    sep();
+    out_ += b ? "true" : "false";
+  }
   template <class F>
   void series(std::size_t n, F&& f) {
     beginArray();

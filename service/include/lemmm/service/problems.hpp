@@ -38,9 +38,9 @@ enum class ProblemKind : std::uint8_t {
 struct ProblemKindInfo {
   ProblemKind kind;
   int status;
-  std::string_view slug;   // the last part of the type URI
+  std::string_view slug;  // the last part of the type URI
   std::string_view title;
-  std::string_view when;   // what causes it (the catalogue's text)
+  std::string_view when;  // what causes it (the catalogue's text)
 };
 [[nodiscard]] std::span<const ProblemKindInfo> problemKinds() noexcept;
 [[nodiscard]] const ProblemKindInfo& problemKindInfo(ProblemKind kind) noexcept;
@@ -84,8 +84,7 @@ struct ItemCodeInfo {
 inline constexpr std::string_view kRequestContentEncodings[] = {"identity", "gzip", "deflate", "br"};
 
 struct ProblemItem {
-  ProblemItem(ItemCode code_, std::string pointer_, std::string message_, std::string part_ = {}, std::size_t line_ = 0,
-              std::size_t column_ = 0)
+  ProblemItem(ItemCode code_, std::string pointer_, std::string message_, std::string part_ = {}, std::size_t line_ = 0, std::size_t column_ = 0)
       : code(code_), pointer(std::move(pointer_)), message(std::move(message_)), part(std::move(part_)), line(line_), column(column_) {}
   ItemCode code;
   std::string pointer;  // JSON pointer into the request body (for a file part, "/<part>")
@@ -96,8 +95,8 @@ struct ProblemItem {
 };
 
 struct Problem {
-  int status = 422;    // from the table (problemKindInfo), or for an HTTP error the server's own status
-  std::string type;    // problemType(kind), or about:blank for a status outside the table
+  int status = 422;  // from the table (problemKindInfo), or for an HTTP error the server's own status
+  std::string type;  // problemType(kind), or about:blank for a status outside the table
   std::string title;
   std::string detail;
   std::vector<ProblemItem> errors;

@@ -14,7 +14,7 @@ struct RequestBound {
   std::string_view schema;    // api/openapi.yaml: components/schemas/<schema>
   std::string_view property;  // the property of that schema that states it ("items" for an array's)
   double min, max;
-  bool min_exclusive;         // min itself is refused (exclusiveMinimum)
+  bool min_exclusive;  // min itself is refused (exclusiveMinimum)
   [[nodiscard]] constexpr bool contains(double v) const noexcept { return (min_exclusive ? v > min : v >= min) && v <= max; }
 };
 
@@ -30,8 +30,8 @@ inline constexpr RequestBound kReserveOptimalTorque_Nm{"/options/reserves/optima
 // A segment's scale factor: outside it a subject is absurd.
 inline constexpr RequestBound kScaleFactor{"/subject/scale_factors/<segment>/<k>", "ScaleFactors", "items", 0.5, 2.0, false};
 // A height, m: the scale factors' range times the nominal height.
-inline constexpr RequestBound kSubjectHeight_m{"/subject/height_m", "Subject", "height_m", kScaleFactor.min * kNominalHeight_m,
-                                               kScaleFactor.max * kNominalHeight_m, false};
+inline constexpr RequestBound kSubjectHeight_m{
+    "/subject/height_m", "Subject", "height_m", kScaleFactor.min* kNominalHeight_m, kScaleFactor.max* kNominalHeight_m, false};
 // A body mass, kg.
 inline constexpr RequestBound kSubjectMass_kg{"/subject/mass_kg", "Subject", "mass_kg", 0.0, 500.0, true};
 }  // namespace bounds

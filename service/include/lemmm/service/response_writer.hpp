@@ -20,8 +20,7 @@ void writeResponse(const Model& model, const Request& request, const ComputeResu
 // stream).
 std::size_t estimateResponseBytes(const ComputeResult& result) noexcept;
 // The same response as one string (small responses and tests).
-std::string encodeResponse(const Model& model, const Request& request, const ComputeResult& result,
-                           const Provenance* provenance = nullptr);
+std::string encodeResponse(const Model& model, const Request& request, const ComputeResult& result, const Provenance* provenance = nullptr);
 std::string encodeProblem(const Problem& problem);
 // `subject` (with `side`): the description of a subject's model, with the factors used.
 std::string encodeModel(const Model& model, const Subject* subject = nullptr, Side side = Side::Right);

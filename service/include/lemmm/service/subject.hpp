@@ -16,13 +16,13 @@
 namespace lemmm::service {
 
 struct Subject {
-  std::array<SegmentScales, 2> scales;       // by Side (index(Side))
-  std::string form;                          // "scale_set", "scale_factors" or "height_m"
+  std::array<SegmentScales, 2> scales;  // by Side (index(Side))
+  std::string form;                     // "scale_set", "scale_factors" or "height_m"
   std::optional<double> height_m, mass_kg;
-  std::string strength = "none";             // "none": F_o^M unchanged; "mass": times (mass / nominal)^(2/3)
-  std::vector<std::string> ignored_segments; // segments beyond the model (torso, ground, ...), for a warning
+  std::string strength = "none";                        // "none": F_o^M unchanged; "mass": times (mass / nominal)^(2/3)
+  std::vector<std::string> ignored_segments;            // segments beyond the model (torso, ground, ...), for a warning
   std::array<std::array<bool, kNumBodies>, 2> given{};  // [side][body]: the subject gave its factors
-  std::string key;                           // the factors as text: the model cache's key (finishSubject)
+  std::string key;                                      // the factors as text: the model cache's key (finishSubject)
 };
 
 // Factors outside this range are refused as absurd (a 422 at their pointer).

@@ -40,7 +40,7 @@ TableChoice parseTableChoice(Endpoint endpoint, const TableParameters& parameter
 // The table of a computed request (whose outputs hold the chosen quantity). With `provenance`, a Storage
 // table's header carries the meta block as lemmm_* key=value lines (readStorage keeps them in
 // StorageTable::header); CSV has no place for it (the server sends it as X-Lemmm-Meta instead).
-std::string encodeTable(const Model& model, const Request& request, const ComputeResult& result, ResponseFormat format,
-                        const TableChoice& table, const Provenance* provenance = nullptr);
+std::string encodeTable(const Model& model, const Request& request, const ComputeResult& result, ResponseFormat format, const TableChoice& table,
+                        const Provenance* provenance = nullptr);
 
 }  // namespace lemmm::service

@@ -16,12 +16,12 @@ namespace lemmm::service {
 struct TrialDraft {
   std::vector<double> time_s;
   std::size_t frames = 0;
-  bool time_ok = false;   // time is usable: series lengths and ranges can be checked against it
-  bool degrees = false;   // the request gave angles in degrees (for messages)
+  bool time_ok = false;  // time is usable: series lengths and ranges can be checked against it
+  bool degrees = false;  // the request gave angles in degrees (for messages)
   FootAngles foot_angles = FootAngles::Joint;
-  bool suffixed = false;  // OpenSim's _r/_l names
-  std::array<bool, 2> present{};   // by Side
-  std::array<Trial, 2> trials;     // by Side; series in SI (rad, rad/s, N m)
+  bool suffixed = false;                                      // OpenSim's _r/_l names
+  std::array<bool, 2> present{};                              // by Side
+  std::array<Trial, 2> trials;                                // by Side; series in SI (rad, rad/s, N m)
   using Given = std::array<std::array<bool, kNumCoords>, 2>;  // [side][coordinate]
   Given coordinate_given{}, speed_given{}, torque_given{};
   std::array<std::optional<GaitEvents>, 2> events;

@@ -14,7 +14,7 @@ struct Warning {
   std::string muscle;               // the muscle's id (suffixed in two-leg responses), for per-muscle warnings
   std::vector<std::size_t> frames;  // the frames concerned (0-based)
   bool has_frames = false;
-  std::string side;                 // "r" or "l" for per-frame warnings of a suffixed (two-leg) request
+  std::string side;  // "r" or "l" for per-frame warnings of a suffixed (two-leg) request
 };
 
 // In the order the response lists them.

@@ -39,9 +39,7 @@ class WorkerPool {
   // have spent running tasks since the pool started (utilisation = busy time / (threads x uptime)).
   [[nodiscard]] std::size_t queueDepth() const;
   [[nodiscard]] std::size_t busyWorkers() const noexcept { return busy_.load(std::memory_order_relaxed); }
-  [[nodiscard]] double busySeconds() const noexcept {
-    return static_cast<double>(busy_ns_.load(std::memory_order_relaxed)) * 1e-9;
-  }
+  [[nodiscard]] double busySeconds() const noexcept { return static_cast<double>(busy_ns_.load(std::memory_order_relaxed)) * 1e-9; }
 
   // Enqueues a task; false if the queue is full.
   bool trySubmit(std::function<void()> task);
