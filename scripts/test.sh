@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs every test: unit tests and the live API contract tests
+# Installs what is missing, builds, and runs every test: the shell blocks of README.md, docs/cli.md and
+# docs/operations.md as a user runs them (scripts/check_docs.py), unit tests and the live API contract tests
 # (Release), then a build without the server (the command line and its tests, no cpp-httplib), the web
 # app's browser tests (Release server, Debian's Chromium) and the check that the committed web bundle is
 # the build of web/src; the same unit and contract tests under AddressSanitizer +
@@ -16,6 +17,14 @@ stage() { echo "== $1 ($((SECONDS - start)) s so far)"; }
 bash scripts/install-deps.sh
 (cd tests/contract && npm ci --no-audit --no-fund --loglevel=error)
 (cd tests/browser && npm ci --no-audit --no-fund --loglevel=error)
+
+stage "The documents' examples, as a new user runs them from this clone: README.md, docs/cli.md, docs/operations.md"
+# First, while the clone is as a user gets it: README's serve command builds the server and the CLI,
+# which the release build below then reuses.
+python3 scripts/check_docs.py
+# ... and the check itself fails on a broken example: each of the three blocks here must fail it.
+if out=$(python3 scripts/check_docs.py tests/data/doc_check/broken.md); then echo "check_docs passed broken examples" >&2; exit 1; fi
+grep -q "doc-check: 0 passed, 3 failed, 0 skipped" <<<"$out" || { echo "$out" >&2; exit 1; }
 
 stage "Release build and all tests (unit + contract)"
 cmake --preset release -DLEMMM_BUILD_TESTS=ON -DLEMMM_BUILD_BENCH=ON -DLEMMM_BUILD_SERVER=ON
