@@ -209,7 +209,7 @@ function drawEmgStrip(canvas: HTMLCanvasElement, u: uPlot, sides: SideResult[], 
   g.fillStyle = '#eee';
   g.fillRect(left, 0, width, STRIP_ROW);
   const perry = emg.find(Boolean);
-  for (const [a, b] of perry?.on_intervals_percent ?? []) bar(0, a, b, '#555');
+  for (const [a = 0, b = 0] of perry?.on_intervals_percent ?? []) bar(0, a, b, '#555');
   sides.forEach((s, i) => {
     const row = 1 + i;
     g.fillStyle = '#333';
@@ -218,7 +218,10 @@ function drawEmgStrip(canvas: HTMLCanvasElement, u: uPlot, sides: SideResult[], 
     g.fillRect(left, row * (STRIP_ROW + 2), width, STRIP_ROW);
     const m = emg[i];
     if (!m || !s.emg) return;
-    for (const ph of s.emg.phases) if (m.phases[ph.id]?.predicted) bar(row, ph.start_percent, ph.end_percent, i ? OKABE_ITO.skyBlue : OKABE_ITO.blue);
+    for (const ph of s.emg.phases) {
+      const cell = m.phases[ph.id]; // a phase without frames is {skipped: true}
+      if (cell && 'predicted' in cell && cell.predicted) bar(row, ph.start_percent, ph.end_percent, i ? OKABE_ITO.skyBlue : OKABE_ITO.blue);
+    }
   });
 }
 
