@@ -26,6 +26,7 @@ lemmm_test(service_tests LABEL unit
   SOURCES service/request_decoder_test.cpp service/request_multipart_test.cpp service/request_limits_test.cpp
           service/response_writer_test.cpp service/engine_test.cpp service/problems_test.cpp service/provenance_test.cpp
           service/model_cache_test.cpp service/warnings_test.cpp service/trial_checks_test.cpp
+          service/json_writer_test.cpp service/subject_test.cpp service/tables_test.cpp service/api_test.cpp
   LIBS lemmm_service)
 target_compile_definitions(service_tests PRIVATE LEMMM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 lemmm_test(concurrency_tests LABEL concurrency SOURCES service/concurrency_test.cpp service/worker_pool_test.cpp LIBS lemmm_service)
