@@ -2,12 +2,14 @@
 // rest is: (even) one kinematics Storage file; (odd, not 3 mod 4) a kinematics and a kinetics file, split at
 // the first NUL byte; (3 mod 4) a thesis input file. Only FormatError may escape a reader (anything else,
 // a crash, a hang or a sanitizer report is a finding). On success the invariants below must hold, and
-// what was read must write and read back to the same doubles, bit for bit.
+// what was read must write and read back to the same doubles, bit for bit (unless it repeats a column
+// name, which writeStorage refuses).
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <set>
+#include <stdexcept>
 #include <string_view>
 
 #include "lemmm/formats/storage.hpp"
@@ -32,11 +34,27 @@ bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
 void checkTable(const StorageTable& t) {
   check(!t.columns.empty() && t.columns.front() == "time" && t.columns.size() <= kMaxStorageColumns);
   check(t.rows >= 1 && t.rows <= kMaxStorageRows && t.values.size() == t.rows * t.columns.size());
-  check(std::set<std::string>(t.columns.begin(), t.columns.end()).size() == t.columns.size());
+  // Repeated names are listed, each once, after the column they repeat (which has that name).
+  check(std::set<std::string>(t.columns.begin(), t.columns.end()).size() + t.repeated_columns.size() == t.columns.size());
+  for (std::size_t i = 0; i < t.repeated_columns.size(); ++i) {
+    const RepeatedColumn& r = t.repeated_columns[i];
+    check(r.first_index < r.index && r.index < t.columns.size() && t.columns[r.index] == r.name && t.columns[r.first_index] == r.name);
+    check(t.columnIndex(r.name) == r.first_index && (i == 0 || t.repeated_columns[i - 1].index < r.index));
+  }
   for (double v : t.values) check(std::isfinite(v));
   for (std::size_t r = 1; r < t.rows; ++r) check(t.time(r) > t.time(r - 1));
   check(t.columns_line >= 1);
-  // Written and read back: the same table (the four keys the writer writes itself aside).
+  // Written and read back: the same table (the four keys the writer writes itself aside). A table with
+  // repeated names is read (storage.hpp) but writeStorage refuses to write one: that refusal is checked.
+  if (!t.repeated_columns.empty()) {
+    try {
+      (void)writeStorage(t);
+      check(false);
+    } catch (const std::invalid_argument&) {
+    }
+    (void)writeCsv(t);
+    return;
+  }
   const StorageTable back = readStorage(writeStorage(t), "back");
   check(back.name == t.name && back.notes == t.notes && back.columns == t.columns && back.in_degrees == t.in_degrees);
   check(back.rows == t.rows && sameBits(back.values, t.values));

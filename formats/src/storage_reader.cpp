@@ -62,6 +62,8 @@ class StorageReader {
       std::string_view key, value;
       if (splitKeyValue(line, key, value)) {
         headerKey(key, value);
+      } else if (!first && simmCount(t)) {
+        t_.notes.emplace_back(t);
       } else if (first) {
         t_.name = std::string(t);
       } else if (!t.empty()) {
@@ -95,6 +97,26 @@ class StorageReader {
     }
   }
 
+  // The older SIMM header's counts, "datacolumns 19" and "datarows 1260" (OpenSim's documentation of .mot
+  // files, "Form (1) of a motion header"; OpenSim's Gait2354 example subject01_walk1_grf.mot): a keyword, a
+  // blank, a whole number. They are checked like nColumns and nRows; the line is kept as a note, as is
+  // "range <first> <last>", which is not checked (OpenSim takes the times from the time column).
+  bool simmCount(std::string_view line) {
+    FieldReader fields(line);
+    std::string_view keyword, value, extra;
+    if (!fields.next(keyword) || (keyword != "datacolumns" && keyword != "datarows")) return false;
+    const std::size_t number = lines_.lineNumber();
+    const std::string k(keyword);
+    if (!fields.next(value) || fields.next(extra)) fail(number, 0, k + " must be followed by one count (" + k + " 19)");
+    CountKey& c = keyword == "datarows" ? data_rows_ : data_columns_;
+    if (c.line != 0) fail(number, 0, k + " is given twice (also line " + std::to_string(c.line) + ")");
+    std::size_t n = 0;
+    const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
+    if (ec != std::errc() || ptr != value.data() + value.size()) fail(number, 0, k + " " + detail::quoted(value) + " is not a count");
+    c = {n, number};
+    return true;
+  }
+
   void readColumns() {
     std::string_view line;
     do {
@@ -109,17 +131,33 @@ class StorageReader {
       t_.columns.emplace_back(name);
     }
     if (t_.columns.front() != "time") fail(t_.columns_line, 1, "the first column is " + detail::quoted(t_.columns.front()) + ", it must be time");
-    std::vector<std::size_t> order(t_.columns.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return t_.columns[a] < t_.columns[b]; });
-    for (std::size_t i = 1; i < order.size(); ++i)
-      if (t_.columns[order[i]] == t_.columns[order[i - 1]])
-        fail(t_.columns_line, order[i] + 1,
-             "column name " + detail::quoted(t_.columns[order[i]]) + " repeats column " + std::to_string(order[i - 1] + 1));
+    findRepeats();
     if (n_columns_.value && *n_columns_.value != t_.columns.size())
       fail(n_columns_.line, 0,
            "nColumns=" + std::to_string(*n_columns_.value) + " but the row of column names (line " + std::to_string(t_.columns_line) + ") names " +
                std::to_string(t_.columns.size()) + " columns");
+    if (data_columns_.value && *data_columns_.value != t_.columns.size())
+      fail(data_columns_.line, 0,
+           "datacolumns " + std::to_string(*data_columns_.value) + " but the row of column names (line " + std::to_string(t_.columns_line) +
+               ") names " + std::to_string(t_.columns.size()) + " columns");
+  }
+
+  // Repeated names are listed, not refused: OpenSim reads such files (a Visual3D export repeats
+  // ground_force_vx once per force plate), and only the caller knows whether it uses the column.
+  void findRepeats() {
+    std::vector<std::size_t> order(t_.columns.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return t_.columns[a] < t_.columns[b]; });
+    std::size_t first = 0;  // in `order`: the start of the run of equal names (stable: its lowest column)
+    for (std::size_t i = 1; i < order.size(); ++i) {
+      if (t_.columns[order[i]] != t_.columns[order[first]]) {
+        first = i;
+        continue;
+      }
+      t_.repeated_columns.push_back({order[i], order[first], t_.columns[order[i]]});
+    }
+    std::sort(t_.repeated_columns.begin(), t_.repeated_columns.end(),
+              [](const RepeatedColumn& a, const RepeatedColumn& b) { return a.index < b.index; });
   }
 
   // The hot loop: one pass over the rows, fields parsed in place, values appended to one vector.
@@ -127,7 +165,8 @@ class StorageReader {
     const std::size_t ncols = t_.columns.size();
     const std::size_t max_rows = std::min(kMaxStorageRows, kMaxStorageCells / ncols);
     // Reserve what nRows promises, but never more than the text could hold (two bytes per value).
-    if (n_rows_.value) t_.values.reserve(std::min({*n_rows_.value, max_rows, text_.size() / (2 * ncols) + 1}) * ncols);
+    const std::optional<std::size_t> promised = n_rows_.value ? n_rows_.value : data_rows_.value;
+    if (promised) t_.values.reserve(std::min({*promised, max_rows, text_.size() / (2 * ncols) + 1}) * ncols);
     std::string_view line;
     double previous_time = 0.0;
     while (lines_.next(line)) {
@@ -175,6 +214,8 @@ class StorageReader {
   void checkCounts() const {
     if (n_rows_.value && *n_rows_.value != t_.rows)
       fail(n_rows_.line, 0, "nRows=" + std::to_string(*n_rows_.value) + " but the file has " + std::to_string(t_.rows) + " data rows");
+    if (data_rows_.value && *data_rows_.value != t_.rows)
+      fail(data_rows_.line, 0, "datarows " + std::to_string(*data_rows_.value) + " but the file has " + std::to_string(t_.rows) + " data rows");
   }
 
   std::string_view text_;
@@ -183,6 +224,8 @@ class StorageReader {
   StorageTable t_;
   CountKey n_rows_;
   CountKey n_columns_;
+  CountKey data_rows_;     // the SIMM header's datarows
+  CountKey data_columns_;  // and datacolumns
   std::size_t in_degrees_line_ = 0;
 };
 

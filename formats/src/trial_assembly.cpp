@@ -37,8 +37,15 @@ struct ColumnMap {
   std::array<bool, 2> side_named{};
 };
 
+// readStorage lists repeated names instead of refusing them (storage.hpp). A repeat of a column the trial
+// uses is refused: which of the two OpenSim would take is not documented, and a guess could silently
+// give the wrong leg's numbers. A repeat of a column nothing uses is ignored like any other, and its entry
+// in `ignored` says which column it repeats, so that the warning listing them names it.
 ColumnMap mapColumns(const StorageTable& t, bool moments, std::string_view part, std::vector<std::string>& ignored) {
   ColumnMap m;
+  std::vector<const RepeatedColumn*> repeat_of(t.columns.size(), nullptr);
+  for (const RepeatedColumn& r : t.repeated_columns)
+    if (r.index < repeat_of.size()) repeat_of[r.index] = &r;
   for (std::size_t i = 1; i < t.columns.size(); ++i) {
     const std::string_view name = t.columns[i];
     std::optional<Role> role;
@@ -46,10 +53,18 @@ ColumnMap mapColumns(const StorageTable& t, bool moments, std::string_view part,
       role = coordinateRole(name, kNumCoords);
     else if (name.size() > kMomentSuffix.size() && name.ends_with(kMomentSuffix))
       role = coordinateRole(name.substr(0, name.size() - kMomentSuffix.size()), kNumTorqueCoords);
+    const RepeatedColumn* repeat = repeat_of[i];
     if (!role) {
-      ignored.emplace_back(name);
+      ignored.push_back(repeat ? std::string(name) + " (column " + std::to_string(i + 1) + ", repeats column " +
+                                     std::to_string(repeat->first_index + 1) + ")"
+                               : std::string(name));
       continue;
     }
+    if (repeat)
+      throw FormatError(std::string(part), t.columns_line, i + 1,
+                        "column name " + detail::quoted(name) + " repeats column " + std::to_string(repeat->first_index + 1) +
+                            ", and lemmm reads it as the " + std::string(kSideNames[index(role->side)]) + " leg's " +
+                            std::string(kCoordIds[role->coord]) + (moments ? " moment" : ""));
     std::size_t& slot = m.column[index(role->side)][role->coord];
     if (slot != 0)
       throw FormatError(std::string(part), t.columns_line, i + 1,

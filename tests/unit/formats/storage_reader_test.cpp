@@ -6,7 +6,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <random>
+#include <stdexcept>
 
 #include "formats_fixtures.hpp"
 #include "lemmm/formats/storage.hpp"
@@ -158,6 +160,126 @@ TEST(StorageReader, TheFastPathGivesFromCharsDoublesBitForBit) {
   }
 }
 
+// ---- files as labs and OpenSim's tutorials export them -------------------------------------------------
+
+TEST(StorageReader, ReadsOpenSimsGrfFileWhoseHeaderLinesEndInTabs) {
+  // The first 30 rows of opensim-models' subject01_walk_grf.mot (tests/data/README.md): every header line
+  // ends in a run of 18 tabs.
+  const std::string text = readFixture("opensim/subject01_walk_grf_30rows.mot");
+  ASSERT_NE(text.find("endheader\t\t\t\t\t\t\t\t\t\t\t\t\t\t\t\t\t\t\n"), std::string::npos);
+  const StorageTable t = readStorage(text, "ground_reactions");
+  EXPECT_EQ(t.name, "subject01_walk1_grf.mot");  // the file's own title line (the file is subject01_walk_grf.mot)
+  ASSERT_EQ(t.header.size(), 4u);
+  EXPECT_EQ(t.header[2], (std::pair<std::string, std::string>{"nColumns", "19"}));
+  EXPECT_EQ(t.header[3], (std::pair<std::string, std::string>{"inDegrees", "yes"}));
+  EXPECT_TRUE(t.in_degrees);
+  EXPECT_TRUE(t.notes.empty());
+  ASSERT_EQ(t.columns.size(), 19u);
+  EXPECT_EQ(t.columns[1], "ground_force_vx");
+  EXPECT_EQ(t.columns[7], "1_ground_force_vx");
+  EXPECT_EQ(t.columns[18], "1_ground_torque_z");
+  EXPECT_TRUE(t.repeated_columns.empty());
+  EXPECT_EQ(t.columns_line, 7u);
+  ASSERT_EQ(t.rows, 30u);
+  EXPECT_EQ(t.time(0), 0.0);
+  EXPECT_EQ(t.at(0, 1), 101.5119767);
+  EXPECT_EQ(t.at(0, 2), 745.4661142);
+  EXPECT_EQ(t.at(0, 5), -0.0075);
+  EXPECT_EQ(t.at(0, 18), 6.88030347);
+  EXPECT_EQ(t.time(29), 0.0483);
+  EXPECT_EQ(t.at(29, 9), -27.05081337);
+  EXPECT_EQ(t.at(29, 17), 5.13158439);
+}
+
+TEST(StorageReader, HeaderLinesEndingInTabsAndSpaces) {
+  const StorageTable t = readStorage(
+      "Visual3D export\t\t\t\nversion=1 \t\nnRows=2\t\t\nnColumns=3  \ninDegrees=no\t \nsome "
+      "words\t\t\nendheader\t\t\t\ntime\tx\ty\t\n0\t1\t2\t\n0.5\t3\t4\t\n",
+      "p");
+  EXPECT_EQ(t.name, "Visual3D export");
+  ASSERT_EQ(t.header.size(), 4u);
+  EXPECT_EQ(t.header[0], (std::pair<std::string, std::string>{"version", "1"}));
+  EXPECT_EQ(t.header[1], (std::pair<std::string, std::string>{"nRows", "2"}));
+  EXPECT_EQ(t.header[2], (std::pair<std::string, std::string>{"nColumns", "3"}));
+  EXPECT_FALSE(t.in_degrees);
+  EXPECT_EQ(t.notes, std::vector<std::string>{"some words"});
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"time", "x", "y"}));
+  EXPECT_EQ(t.values, (std::vector<double>{0.0, 1.0, 2.0, 0.5, 3.0, 4.0}));
+}
+
+TEST(StorageReader, TheOlderSimmHeader) {
+  // "Form (1) of a motion header" of OpenSim's documentation of .mot files, as the Gait2354 example's
+  // subject01_walk1_grf.mot has it: the name, datacolumns, datarows, range, no nRows or nColumns.
+  const StorageTable t = readStorage(
+      "name subject01_walk1_grf.mot\ndatacolumns 4\ndatarows 3\nrange 0.000000 0.016667\nendheader\n"
+      "time\tground_force_vx\tground_force_vy\tground_force_vz\n"
+      "0.000000\t-2.5\t700.25\t1.0\n0.008333\t-2.75\t701.5\t1.25\n0.016667\t-3.0\t702.75\t1.5\n",
+      "ground_reactions");
+  EXPECT_EQ(t.name, "name subject01_walk1_grf.mot");  // the title line as it is, as OpenSim's Storage keeps it
+  EXPECT_TRUE(t.header.empty());
+  EXPECT_EQ(t.notes, (std::vector<std::string>{"datacolumns 4", "datarows 3", "range 0.000000 0.016667"}));
+  EXPECT_FALSE(t.in_degrees);
+  ASSERT_EQ(t.rows, 3u);
+  EXPECT_EQ(t.columns.size(), 4u);
+  EXPECT_EQ(t.at(1, 0), 0.008333);
+  EXPECT_EQ(t.at(1, 2), 701.5);
+  EXPECT_EQ(t.at(2, 3), 1.5);
+  // The documentation's own example has version=1 too; tabs may separate the keyword and its count.
+  const StorageTable u =
+      readStorage("subject01_walk1_grf.mot\nversion=1\ndatacolumns\t2\t\ndatarows 1\nrange 0 0\nendheader\ntime\tx\n0\t7.5\n", "p");
+  EXPECT_EQ(u.name, "subject01_walk1_grf.mot");
+  EXPECT_EQ(u.notes, (std::vector<std::string>{"datacolumns\t2", "datarows 1", "range 0 0"}));
+  EXPECT_EQ(u.at(0, 1), 7.5);
+  // On the first line, datarows is the name (the first line is the name unless it reads key=value).
+  EXPECT_EQ(readStorage("datarows 9\nendheader\ntime\n0\n", "p").name, "datarows 9");
+}
+
+TEST(StorageReader, RepeatedColumnNamesAreListedNotRefused) {
+  // This file was refused ("column name "knee_angle_r" repeats column 2") before repeats were listed;
+  // assembleTrial now refuses it, since it would use the column (TrialAssembly.ARepeatedColumnTheTrialUsesIsRefused).
+  const StorageTable once = readStorage(small("0\t1\t2\t3\n", "time\tknee_angle_r\tx\tknee_angle_r"), "kinematics");
+  ASSERT_EQ(once.repeated_columns.size(), 1u);
+  EXPECT_EQ(once.repeated_columns[0].index, 3u);
+  EXPECT_EQ(once.repeated_columns[0].first_index, 1u);
+  EXPECT_EQ(once.repeated_columns[0].name, "knee_angle_r");
+  const StorageTable t = readStorage(small("0\t1\t2\t3\t4\t5\n", "time\tknee_angle_r\tx\tknee_angle_r\tx\tknee_angle_r"), "kinematics");
+  ASSERT_EQ(t.repeated_columns.size(), 3u);
+  EXPECT_EQ(t.repeated_columns[0].index, 3u);
+  EXPECT_EQ(t.repeated_columns[0].first_index, 1u);
+  EXPECT_EQ(t.repeated_columns[0].name, "knee_angle_r");
+  EXPECT_EQ(t.repeated_columns[1].index, 4u);
+  EXPECT_EQ(t.repeated_columns[1].first_index, 2u);
+  EXPECT_EQ(t.repeated_columns[1].name, "x");
+  EXPECT_EQ(t.repeated_columns[2].index, 5u);
+  EXPECT_EQ(t.repeated_columns[2].first_index, 1u);  // every repeat points at the first of its name
+  EXPECT_EQ(t.columnIndex("knee_angle_r"), std::optional<std::size_t>(1));
+  EXPECT_EQ(t.values, (std::vector<double>{0, 1, 2, 3, 4, 5}));
+}
+
+TEST(StorageReader, AGroundReactionTableWithTwoPlatesUnderRepeatedLabels) {
+  // As a Visual3D export writes two force plates: the same nine labels once per plate.
+  const std::string plate =
+      "ground_force_vx\tground_force_vy\tground_force_vz\tground_force_px\tground_force_py\tground_force_pz\t"
+      "ground_torque_x\tground_torque_y\tground_torque_z";
+  const StorageTable t = readStorage("grf\t\t\nversion=1\t\nnRows=2\t\nnColumns=19\t\nendheader\t\t\ntime\t" + plate + "\t" + plate +
+                                         "\t\n0\t1\t2\t3\t4\t5\t6\t7\t8\t9\t-1\t-2\t-3\t-4\t-5\t-6\t-7\t-8\t-9\n"
+                                         "0.001\t11\t12\t13\t14\t15\t16\t17\t18\t19\t-11\t-12\t-13\t-14\t-15\t-16\t-17\t-18\t-19\n",
+                                     "ground_reactions");
+  ASSERT_EQ(t.columns.size(), 19u);
+  ASSERT_EQ(t.repeated_columns.size(), 9u);
+  for (std::size_t k = 0; k < 9; ++k) {
+    EXPECT_EQ(t.repeated_columns[k].index, 10 + k);
+    EXPECT_EQ(t.repeated_columns[k].first_index, 1 + k);
+    EXPECT_EQ(t.repeated_columns[k].name, t.columns[1 + k]);
+  }
+  EXPECT_EQ(t.repeated_columns[0].name, "ground_force_vx");
+  EXPECT_EQ(t.repeated_columns[8].name, "ground_torque_z");
+  EXPECT_EQ(t.at(0, 10), -1.0);
+  EXPECT_EQ(t.at(1, 18), -19.0);
+  // writeStorage still writes only unique names.
+  EXPECT_THROW((void)writeStorage(t), std::invalid_argument);
+}
+
 // ---- refusals -------------------------------------------------------------------------------------------
 
 TEST(StorageReaderErrors, WhatNamesPartLineAndColumn) {
@@ -182,11 +304,6 @@ TEST(StorageReaderErrors, NoColumnNamesOrNoRows) {
 
 TEST(StorageReaderErrors, FirstColumnMustBeTime) {
   expectFormatError([] { readStorage("name\nendheader\nTime\tx\n0\t1\n", "p"); }, "p", 3, 1, "\"Time\", it must be time");
-}
-
-TEST(StorageReaderErrors, RepeatedColumnName) {
-  expectFormatError([] { readStorage(small("0\t1\t2\t3\n", "time\tknee_angle_r\tx\tknee_angle_r"), "kinematics"); }, "kinematics", 5, 4,
-                    "\"knee_angle_r\" repeats column 2");
 }
 
 TEST(StorageReaderErrors, NonFiniteAndOutOfRange) {
@@ -216,6 +333,22 @@ TEST(StorageReaderErrors, CountsThatDisagreeWithTheData) {
                     4, 0, "nColumns=3 but the row of column names (line 6) names 2 columns");
   expectFormatError([] { readStorage("n\nnRows=two\nendheader\ntime\n0\n", "p"); }, "p", 2, 0, "nRows \"two\" is not a count");
   expectFormatError([] { readStorage("n\nnRows=1\nnRows=1\nendheader\ntime\n0\n", "p"); }, "p", 3, 0, "given twice (also line 2)");
+}
+
+TEST(StorageReaderErrors, SimmCountsThatDisagreeWithTheData) {
+  const std::string rows = "endheader\ntime\tx\n0\t1\n1\t2\n";
+  expectFormatError([&] { readStorage("name a.mot\ndatacolumns 3\ndatarows 2\nrange 0 1\n" + rows, "ground_reactions"); }, "ground_reactions", 2, 0,
+                    "datacolumns 3 but the row of column names (line 6) names 2 columns");
+  expectFormatError([&] { readStorage("name a.mot\ndatacolumns 2\ndatarows 3\nrange 0 1\n" + rows, "ground_reactions"); }, "ground_reactions", 3, 0,
+                    "datarows 3 but the file has 2 data rows");
+  expectFormatError([&] { readStorage("name a.mot\ndatarows two\n" + rows, "p"); }, "p", 2, 0, "datarows \"two\" is not a count");
+  expectFormatError([&] { readStorage("name a.mot\ndatacolumns -2\n" + rows, "p"); }, "p", 2, 0, "datacolumns \"-2\" is not a count");
+  expectFormatError([&] { readStorage("name a.mot\ndatarows\n" + rows, "p"); }, "p", 2, 0, "datarows must be followed by one count");
+  expectFormatError([&] { readStorage("name a.mot\ndatarows 2 3\n" + rows, "p"); }, "p", 2, 0, "datarows must be followed by one count");
+  expectFormatError([&] { readStorage("name a.mot\ndatarows 2\ndatarows 2\n" + rows, "p"); }, "p", 3, 0, "datarows is given twice (also line 2)");
+  // Both headers at once: each count is checked.
+  expectFormatError([&] { readStorage("a\nnRows=2\ndatarows 5\n" + rows, "p"); }, "p", 3, 0, "datarows 5 but the file has 2 data rows");
+  expectFormatError([&] { readStorage("a\nnColumns=2\ndatacolumns 19\n" + rows, "p"); }, "p", 3, 0, "datacolumns 19 but");
 }
 
 TEST(StorageReaderErrors, InDegreesMustBeYesOrNo) {

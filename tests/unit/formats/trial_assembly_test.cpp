@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "formats_fixtures.hpp"
+#include "lemmm/units.hpp"
 #include "test_support.hpp"
 
 namespace lemmm::formats {
@@ -154,6 +155,62 @@ TEST(TrialAssembly, MixingUnsuffixedAndRightNamesForOneCoordinateIsRefused) {
   const StorageTable ok = readStorage("x\nendheader\ntime\tknee_angle_r\n0\t1\n", "kinematics");
   const StorageTable id = readStorage("y\nendheader\ntime\tankle_angle_moment\tankle_angle_r_moment\n0\t1\t2\n", "kinetics");
   expectFormatError([&] { assembleTrial(ok, &id); }, "kinetics", 3, 3, "right leg's ankle_angle moment");
+}
+
+TEST(TrialAssembly, ARepeatedColumnTheTrialUsesIsRefused) {
+  // readStorage lists the repeat (storage.hpp); the trial would read the column, so it is refused where it is.
+  const StorageTable ik = readStorage("x\nendheader\ntime\tknee_angle_r\tx\tknee_angle_r\n0\t1\t2\t3\n", "kinematics");
+  const std::string what = expectFormatError([&] { assembleTrial(ik, nullptr); }, "kinematics", 3, 4, "");
+  EXPECT_EQ(what, "kinematics: line 3, column 4: column name \"knee_angle_r\" repeats column 2, and lemmm reads it as the right leg's knee_angle");
+  const StorageTable q = readStorage("x\nendheader\ntime\tknee_angle_r\tankle_angle_l\tankle_angle_l\n0\t1\t2\t3\n", "kinematics");
+  expectFormatError([&] { assembleTrial(q, nullptr); }, "kinematics", 3, 4,
+                    "column name \"ankle_angle_l\" repeats column 3, and lemmm reads it as the left leg's ankle_angle");
+  // A moment, in the kinetics table.
+  const StorageTable ik1 = readStorage("x\nendheader\ntime\tknee_angle_r\n0\t1\n", "kinematics");
+  const StorageTable id =
+      readStorage("y\nversion=1\nendheader\ntime\thip_flexion_r_moment\tknee_angle_r_moment\thip_flexion_r_moment\n0\t1\t2\t3\n", "kinetics");
+  expectFormatError([&] { assembleTrial(ik1, &id); }, "kinetics", 4, 4,
+                    "column name \"hip_flexion_r_moment\" repeats column 2, and lemmm reads it as the right leg's hip_flexion moment");
+  // An unsuffixed name repeated: the right leg.
+  const StorageTable u = readStorage("x\nendheader\ntime\thip_flexion\thip_flexion\n0\t1\t2\n", "kinematics");
+  expectFormatError([&] { assembleTrial(u, nullptr); }, "kinematics", 3, 3, "repeats column 2, and lemmm reads it as the right leg's hip_flexion");
+}
+
+TEST(TrialAssembly, ARepeatedColumnTheTrialDoesNotUseIsIgnoredAndNamed) {
+  // A coordinate repeated in the kinetics table is not read there: ignored, as are pelvis_tx and its repeat.
+  const StorageTable ik = readStorage("x\nendheader\ntime\tpelvis_tx\tknee_angle_r\tpelvis_tx\n0\t1\t2\t3\n0.01\t4\t5\t6\n", "kinematics");
+  const StorageTable id = readStorage("y\nendheader\ntime\tknee_angle_r\tknee_angle_r_moment\tknee_angle_r\n0\t1\t2\t3\n0.01\t4\t5\t6\n", "kinetics");
+  const AssembledTrial a = assembleTrial(ik, &id);
+  EXPECT_EQ(a.ignored_columns, (std::vector<std::string>{"pelvis_tx", "pelvis_tx (column 4, repeats column 2)", "knee_angle_r",
+                                                         "knee_angle_r (column 4, repeats column 2)"}));
+  ASSERT_TRUE(a.sides[0]);
+  EXPECT_EQ(a.sides[0]->coordinates_rad[kKneeAngle], (std::vector<double>{2.0, 5.0}));
+  EXPECT_EQ(a.sides[0]->torques_Nm[kKneeAngle], (std::vector<double>{2.0, 5.0}));
+}
+
+TEST(TrialAssembly, AnIkFileWithTwoPlatesOfGroundReactionsUnderRepeatedLabels) {
+  // The Visual3D export: an IK .mot whose header lines end in tabs, with each force plate's
+  // columns appended under the same labels. OpenSim reads it; the coordinates are read, the plates ignored.
+  const std::string plate = "\tground_force_vx\tground_force_vy\tground_force_vz\tground_force_px\tground_force_py\tground_force_pz";
+  const StorageTable ik = readStorage(
+      "Coordinates\t\t\nversion=1\t\nnRows=2\t\nnColumns=16\t\ninDegrees=yes\t\nendheader\t\t\ntime\thip_flexion_r\tknee_angle_r\tankle_angle_r" +
+          plate + plate +
+          "\t\n0\t10\t-20\t5\t1\t700\t2\t0.1\t0\t0.2\t-1\t20\t-2\t0.5\t0\t0.6\n"
+          "0.01\t11\t-21\t6\t1.5\t710\t2.5\t0.11\t0\t0.21\t-1.5\t21\t-2.5\t0.51\t0\t0.61\n",
+      "kinematics");
+  ASSERT_EQ(ik.repeated_columns.size(), 6u);
+  const AssembledTrial a = assembleTrial(ik, nullptr);
+  EXPECT_EQ(a.ignored_columns, (std::vector<std::string>{
+                                   "ground_force_vx", "ground_force_vy", "ground_force_vz", "ground_force_px", "ground_force_py", "ground_force_pz",
+                                   "ground_force_vx (column 11, repeats column 5)", "ground_force_vy (column 12, repeats column 6)",
+                                   "ground_force_vz (column 13, repeats column 7)", "ground_force_px (column 14, repeats column 8)",
+                                   "ground_force_py (column 15, repeats column 9)", "ground_force_pz (column 16, repeats column 10)"}));
+  ASSERT_TRUE(a.sides[0]);
+  EXPECT_FALSE(a.sides[1]);
+  EXPECT_EQ(a.time_s, (std::vector<double>{0.0, 0.01}));
+  EXPECT_EQ(a.sides[0]->coordinates_rad[kHipFlexion], (std::vector<double>{10.0 * kRadPerDeg, 11.0 * kRadPerDeg}));
+  EXPECT_EQ(a.sides[0]->coordinates_rad[kKneeAngle], (std::vector<double>{-20.0 * kRadPerDeg, -21.0 * kRadPerDeg}));
+  EXPECT_EQ(a.sides[0]->coordinates_rad[kAnkleAngle], (std::vector<double>{5.0 * kRadPerDeg, 6.0 * kRadPerDeg}));
 }
 
 TEST(TrialAssembly, FilesThatNameNoCoordinateAreRefused) {

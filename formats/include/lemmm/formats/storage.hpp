@@ -1,21 +1,28 @@
 #pragma once
-// OpenSim Storage files: the .mot files of inverse kinematics and the .sto files of inverse dynamics
-// (docs/formats.md, "OpenSim Storage files"). A file is
+// OpenSim Storage files: the .mot files of inverse kinematics and of force plates, and the .sto files of
+// inverse dynamics (docs/formats.md, "OpenSim Storage files"). A file is
 //
 //   <name>                          the first line, unless it already reads key=value
 //   version=1                       key=value lines (nRows, nColumns, inDegrees are checked; all are kept)
+//   datacolumns 19                  the older SIMM header's counts (datacolumns, datarows: checked like
+//   datarows 1260                   nColumns and nRows) and its range line, all kept as notes
+//   range 0.000000 2.516667
 //   Units are S.I. units ...        free text lines (kept as notes)
 //   endheader
 //   time<TAB>hip_flexion_r<TAB>...  one row of column names, the first one "time"
 //   0.00000000<TAB>  -5.12345678    rows of numbers, one per line
 //
 // Fields are separated by tabs and/or spaces (OpenSim pads its numbers with spaces), lines end in LF or
-// CRLF, trailing blanks and blank lines at the end are ignored. Refused, with a FormatError naming the part,
-// the line and the column: an empty text, no endheader, no column names, a first column other than time,
-// a repeated column name, a row with too few or too many values, a field that is not a number, a number
-// out of a double's range, NaN or infinity, a time not greater than the previous row's, no data rows, a
-// blank line followed by more data, nRows or nColumns that disagree with the data (nColumns counts the
-// time column, as OpenSim writes it), an inDegrees other than yes or no, and files past the limits below.
+// CRLF, trailing blanks (the runs of tabs after every header line of some lab exports) and blank lines at
+// the end are ignored. A column name may repeat (a Visual3D export repeats ground_force_vx once per force
+// plate, and OpenSim reads it): the repeats are listed in StorageTable::repeated_columns, and whoever uses
+// a column decides whether its repeat matters (assembleTrial refuses a repeated coordinate or moment).
+// Refused, with a FormatError naming the part, the line and the column: an empty text, no endheader, no
+// column names, a first column other than time, a row with too few or too many values, a field that is not
+// a number, a number out of a double's range, NaN or infinity, a time not greater than the previous row's,
+// no data rows, a blank line followed by more data, nRows, nColumns, datarows or datacolumns that disagree
+// with the data or are given twice (nColumns and datacolumns count the time column, as OpenSim writes
+// them), an inDegrees other than yes or no, and files past the limits below.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -33,12 +40,20 @@ inline constexpr std::size_t kMaxStorageColumns = 4096;
 inline constexpr std::size_t kMaxStorageRows = 1'000'000;
 inline constexpr std::size_t kMaxStorageCells = 20'000'000;  // 160 MB of doubles
 
+// A column whose name an earlier column already has.
+struct RepeatedColumn {
+  std::size_t index = 0;        // in StorageTable::columns (0-based; messages say column index + 1)
+  std::size_t first_index = 0;  // the first column of that name, the one columnIndex finds
+  std::string name;
+};
+
 struct StorageTable {
   std::string name;                                         // the title line ("" if there is none)
   std::vector<std::pair<std::string, std::string>> header;  // every key=value line, in order, as read
   std::vector<std::string> notes;                           // the free text lines of the header, trimmed
   bool in_degrees = false;                                  // inDegrees=yes
   std::vector<std::string> columns;                         // columns[0] == "time"
+  std::vector<RepeatedColumn> repeated_columns;             // every repeat, by index (empty: all names unique)
   std::size_t rows = 0;
   std::vector<double> values;  // row-major: rows * columns.size() values
   // 1-based line of the column names in the text read (0 for a table that was not read): data row r is
@@ -48,6 +63,7 @@ struct StorageTable {
   [[nodiscard]] double at(std::size_t row, std::size_t col) const { return values[row * columns.size() + col]; }
   [[nodiscard]] double time(std::size_t row) const { return at(row, 0); }
   [[nodiscard]] std::size_t rowLine(std::size_t row) const { return columns_line == 0 ? 0 : columns_line + 1 + row; }
+  // The first column of that name.
   [[nodiscard]] std::optional<std::size_t> columnIndex(std::string_view column) const;
 };
 

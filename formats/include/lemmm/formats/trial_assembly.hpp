@@ -9,7 +9,10 @@
 // knee_angle_moment) for the six constrained coordinates. Every other column (pelvis_*, lumbar_*, arm_*,
 // *_force, pelvis_*_moment, knee_angle_r_beta, mtp_angle_r_moment: the MTP carries no torque in LEMMM,
 // coordinates in the kinetics table, moments in the kinematics table) is ignored and listed. A table that
-// names one coordinate of a leg twice (hip_flexion and hip_flexion_r) is refused.
+// names one coordinate of a leg twice (hip_flexion and hip_flexion_r, or hip_flexion_r twice: a repeated
+// column name, StorageTable::repeated_columns) is refused at the second column. A repeated name the trial
+// does not use (a Visual3D export's ground_force_vx, once per force plate) is ignored like any other
+// column, listed as "ground_force_vx (column 8, repeats column 2)".
 //
 // Units and signs. Coordinates are converted from degrees when the kinematics table says inDegrees=yes;
 // torques are never scaled. In gait2392's conventions, which the thesis shares, a positive coordinate or
@@ -53,7 +56,8 @@ struct AssembledTrial {
 };
 
 // The trial of both tables (kinetics may be null). Throws FormatError (parts "kinematics" and
-// "kinetics") when a table names a coordinate of a leg twice, when neither table names any coordinate
+// "kinetics", the line of the column names and the column) when a table names a coordinate of a leg twice
+// (including a repeated column name it would use), when neither table names any coordinate
 // or torque, or when a kinematics row has no kinetics partner (the message names the kinematics time and
 // the nearest kinetics time). Throws std::invalid_argument for a table whose values do not have
 // rows * columns entries, that has no rows or whose first column is not time (readStorage never
