@@ -3,7 +3,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "LEMMM_BUILD_FUZZ needs Clang (libFuzzer): configure with the \"fuzz\" preset")
 endif()
-foreach(target fuzz_request fuzz_parts fuzz_model fuzz_storage fuzz_external_loads)
+foreach(target fuzz_request fuzz_parts fuzz_model fuzz_storage fuzz_external_loads fuzz_osim_bodies)
   add_executable(${target} ${target}.cpp)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -14,3 +14,4 @@ target_link_libraries(fuzz_parts PRIVATE lemmm_service nlohmann_json::nlohmann_j
 target_link_libraries(fuzz_model PRIVATE lemmm_core)
 target_link_libraries(fuzz_storage PRIVATE lemmm_formats)
 target_link_libraries(fuzz_external_loads PRIVATE lemmm_formats)
+target_link_libraries(fuzz_osim_bodies PRIVATE lemmm_formats)
