@@ -53,6 +53,6 @@ endif()
 lemmm_test(formats_tests LABEL unit
   SOURCES formats/storage_reader_test.cpp formats/storage_writer_test.cpp formats/trial_assembly_test.cpp
           formats/thesis_input_test.cpp formats/thesis_output_test.cpp formats/scale_set_test.cpp
-          formats/external_loads_test.cpp formats/osim_bodies_test.cpp
+          formats/external_loads_test.cpp formats/osim_bodies_test.cpp formats/gait2392_segments_test.cpp
   LIBS lemmm_formats)
 target_compile_definitions(formats_tests PRIVATE LEMMM_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
