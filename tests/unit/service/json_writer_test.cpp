@@ -42,17 +42,26 @@ TEST(JsonWriter, LargeDocumentsArriveInPiecesThatJoinToTheWhole) {
       joined += piece;
       return true;
     });
+    // As a response is written: many series, each an array (the writer flushes at the end of a value
+    // once kFlushBytes have gathered).
     w.beginObject();
     w.key("x");
     w.beginArray();
-    for (int i = 0; i < 40000; ++i) w.value(i * 0.5);
+    for (int k = 0; k < 4000; ++k) {
+      w.beginArray();
+      for (int i = 0; i < 10; ++i) w.value(k + i * 0.5);
+      w.endArray();
+    }
     w.endArray();
     w.endObject();
     w.finish();
   }
-  ASSERT_GT(sizes.size(), 1u);
-  for (std::size_t i = 0; i + 1 < sizes.size(); ++i) EXPECT_LE(sizes[i], 2 * JsonWriter::kFlushBytes);
-  EXPECT_EQ(joined.substr(0, 14), "{\"x\":[0,0.5,1,");
+  ASSERT_GT(sizes.size(), 2u);
+  for (std::size_t i = 0; i + 1 < sizes.size(); ++i) {
+    EXPECT_GE(sizes[i], JsonWriter::kFlushBytes);
+    EXPECT_LE(sizes[i], JsonWriter::kFlushBytes + 1024);  // one series past the threshold at most
+  }
+  EXPECT_EQ(joined.substr(0, 18), "{\"x\":[[0,0.5,1,1.5");
   EXPECT_EQ(joined.back(), '}');
 }
 
