@@ -26,6 +26,7 @@ BUILD_PACKAGES=(
   nginx                    # scripts/replica-test.sh (deploy/nginx/nginx.conf), scripts/validate-deploy.sh
   mmdebstrap podman        # scripts/container-test.sh: Debian 12 base, image build (no Docker engine needed)
   python3 python3-matplotlib   # docs/validation.md plots (scripts/plot_validation.py)
+  python3-scipy            # tests/data/signal/make_butterworth.py: the filters' reference (SciPy 1.10.1)
   python3-requests         # tests/contract: the 413 of an over-limit body as Python's requests reads it
   chromium                 # the web app's browser tests (tests/browser) and scripts/screenshots.sh
 )
