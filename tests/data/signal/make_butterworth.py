@@ -34,6 +34,12 @@ for name, order, cutoff, btype, fs, x in cases:
     y = signal.sosfiltfilt(sos, x)
     out["cases"].append({"name": name, "order": order, "cutoff_hz": cutoff, "band": btype, "fs_hz": fs,
                          "sos": sos.tolist(), "x": x.tolist(), "y": y.tolist()})
+# Raw EMG into its linear envelope (DESIGN 6c), as a lab would write it in Python (emg_envelope in the file).
+fs = 2000.0
+raw = 2e-4 * rng.standard_normal(2000) * (0.2 + np.maximum(0.0, np.sin(2 * np.pi * 1.5 * np.arange(2000) / fs))) + 5e-5
+band = signal.sosfiltfilt(signal.butter(4, [20.0, 450.0], "bandpass", output="sos", fs=fs), raw - raw.mean())
+envelope = signal.sosfiltfilt(signal.butter(4, 6.0, "lowpass", output="sos", fs=fs), np.abs(band))
+out["emg_envelope"] = {"fs_hz": fs, "x": raw.tolist(), "y": envelope.tolist()}
 with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "butterworth.json"), "w") as f:
     json.dump(out, f, separators=(",", ":"))
     f.write("\n")
