@@ -79,7 +79,7 @@ LagResult bestLag(std::span<const double> predicted, std::span<const double> mea
                                measured.subspan(static_cast<std::size_t>(from + s), static_cast<std::size_t>(to - from)));
       if (std::isnan(r)) continue;
       if (std::isnan(best.r) || r > best.r || (r == best.r && std::labs(s) < std::labs(bestK))) {
-        best = {static_cast<double>(s) * dt_s, r};
+        best = {-static_cast<double>(s) * dt_s, r};  // measured[i + s] matches predicted[i]: it leads by -s frames
         bestK = s;
       }
     }

@@ -52,17 +52,17 @@ TEST(EmgProcessing, PearsonLagAndAgreementByTheirDefinitions) {
   EXPECT_DOUBLE_EQ(pearson(a, b), 1.0);
   EXPECT_DOUBLE_EQ(pearson(a, c), -1.0);
   EXPECT_TRUE(std::isnan(pearson(a, flat)));
-  // A bump and the same bump 5 frames (0.05 s) later: the best lag is +0.05 s, with r = 1.
+  // A bump and the same bump 5 frames (0.05 s) later: the measured one lags, -0.05 s, with r = 1.
   std::vector<double> pred(100), meas(100);
   for (int i = 0; i < 100; ++i) {
     pred[static_cast<std::size_t>(i)] = std::exp(-std::pow((i - 40) / 6.0, 2));
     meas[static_cast<std::size_t>(i)] = std::exp(-std::pow((i - 45) / 6.0, 2));
   }
   const LagResult lag = bestLag(pred, meas, 0.01);
-  EXPECT_NEAR(lag.lag_s, 0.05, 1e-12);
+  EXPECT_NEAR(lag.lag_s, -0.05, 1e-12);
   EXPECT_NEAR(lag.r, 1.0, 1e-12);
-  EXPECT_NEAR(bestLag(meas, pred, 0.01).lag_s, -0.05, 1e-12);
-  EXPECT_NEAR(bestLag(pred, meas, 0.01, 0.02).lag_s, 0.02, 1e-12);  // the window bounds the search
+  EXPECT_NEAR(bestLag(meas, pred, 0.01).lag_s, 0.05, 1e-12);          // an envelope that leads: positive
+  EXPECT_NEAR(bestLag(pred, meas, 0.01, 0.02).lag_s, -0.02, 1e-12);  // the window bounds the search
   // On above 20 % of each series' own peak: the two bumps agree except where only one is on.
   double both = 0.0;
   for (std::size_t i = 0; i < 100; ++i) both += ((pred[i] > 0.2) == (meas[i] > 0.2)) ? 1.0 : 0.0;

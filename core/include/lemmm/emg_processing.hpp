@@ -31,9 +31,10 @@ std::vector<double> resampleLinear(std::span<const double> time_s, std::span<con
 double pearson(std::span<const double> a, std::span<const double> b);
 
 // The shift of `measured` against `predicted` (frames dt_s apart) within +-max_lag_s that maximises their
-// correlation over the frames both cover: r(k) = pearson(predicted[i], measured[i + k]). A positive lag
-// means the measured series comes later. Ties go to the smaller |k|; a shift leaving fewer than 3 common
-// frames is not tried.
+// correlation over the frames both cover: r(k) = pearson(predicted[i], measured[i - k]), lag_s = k dt_s,
+// positive when the measured envelope leads the activation (DESIGN 6c: EMG precedes force by the
+// electromechanical delay). Ties go to the smaller |k|; a shift leaving fewer than 3 common frames is not
+// tried.
 struct LagResult {
   double lag_s = 0.0;
   double r = 0.0;
