@@ -11,6 +11,7 @@ add_library(lemmm_formats
   src/scale_set.cpp
   src/xml.cpp
   src/external_loads.cpp
-  src/osim_bodies.cpp)
+  src/osim_bodies.cpp
+  src/c3d.cpp)
 target_include_directories(lemmm_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(lemmm_formats PUBLIC lemmm_core PRIVATE lemmm_warnings PkgConfig::TINYXML2)

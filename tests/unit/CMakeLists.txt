@@ -54,6 +54,9 @@ endif()
 lemmm_test(formats_tests LABEL unit
   SOURCES formats/storage_reader_test.cpp formats/storage_writer_test.cpp formats/trial_assembly_test.cpp
           formats/thesis_input_test.cpp formats/thesis_output_test.cpp formats/scale_set_test.cpp
-          formats/external_loads_test.cpp formats/osim_bodies_test.cpp formats/gait2392_segments_test.cpp
+          formats/external_loads_test.cpp formats/osim_bodies_test.cpp formats/gait2392_segments_test.cpp formats/c3d_test.cpp
   LIBS lemmm_formats)
-target_compile_definitions(formats_tests PRIVATE LEMMM_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
+# LEMMM_SHARED_DIR: the recordings of ../shared/data/trials/ too large to copy (task.c3d, 2.5 MB); the tests
+# that read them skip when it is absent.
+target_compile_definitions(formats_tests PRIVATE LEMMM_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
+                                                 LEMMM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
