@@ -234,13 +234,16 @@ class C3dReader {
     if (count > limit || p + count * element > limit)
       failAt(p, "the data of " + prm.name + " (" + std::to_string(count) + " elements of " + std::to_string(element) + " bytes) run past its record");
     if (prm.type == -1) {
-      // A character array: the first dimension is the length of each string ("Parameter Arrays").
-      const std::size_t length = dims == 0 ? 1 : prm.dimensions[0];
-      const std::size_t strings = length == 0 ? 0 : count / length;
+      // A character array: the first dimension is the length of each string, the others count them
+      // ("Parameter Arrays"); a length of 0 gives that many empty strings (task.c3d's EVENT:SUBJECTS
+      // is [0, 16]).
       if (dims <= 1) {
         prm.strings.push_back(trimmed(bytes_.substr(p, count)));
       } else {
-        for (std::size_t s = 0; s < strings; ++s) prm.strings.push_back(trimmed(bytes_.substr(p + s * length, length)));
+        const std::size_t length = prm.dimensions[0];
+        std::size_t strings = 1;
+        for (std::size_t i = 1; i < dims; ++i) strings *= prm.dimensions[i];
+        for (std::size_t k = 0; k < strings; ++k) prm.strings.push_back(trimmed(bytes_.substr(p + k * length, length)));
       }
     } else {
       prm.numbers.reserve(count);

@@ -472,6 +472,13 @@ TEST(C3d, ReadsTaskC3d) {
   for (int i = 1; i <= 16; ++i) expected.push_back("Pin " + std::to_string(i));
   for (const char* m : {"R_RF", "R_ST", "R_TA", "R_GL", "R_PE", "L_RF", "L_ST", "L_TA", "L_GL", "L_PE"}) expected.emplace_back(m);
   EXPECT_EQ(labels, expected);
+  // EVENT:SUBJECTS, a character array of dimensions [0, 16]: sixteen empty strings (one per event).
+  const C3dParameter* subjects = f.parameter("EVENT", "SUBJECTS");
+  ASSERT_NE(subjects, nullptr);
+  EXPECT_EQ(subjects->dimensions, (std::vector<std::size_t>{0, 16}));
+  EXPECT_EQ(subjects->strings, std::vector<std::string>(16));
+  ASSERT_NE(f.parameter("ANALOG", "FORMAT"), nullptr);
+  EXPECT_EQ(f.parameter("ANALOG", "FORMAT")->strings, (std::vector<std::string>{"SIGNED"}));
 
   // The independent decode: tests/data/c3d/task_c3d_decoded.txt, written by decode_c3d.py. Its lines are
   // "label <i> <label>", "unit <i> <unit>", "rate <point Hz> <analog Hz>", "frames <first> <count>" and
