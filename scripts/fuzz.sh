@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(fuzz_request fuzz_parts fuzz_model fuzz_storage fuzz_external_loads fuzz_osim_bodies)
+((${#targets[@]})) || targets=(fuzz_request fuzz_parts fuzz_model fuzz_storage fuzz_external_loads fuzz_osim_bodies fuzz_c3d)
 jobs=$(nproc 2>/dev/null || echo 2)
 
 cmake --preset fuzz >/dev/null
