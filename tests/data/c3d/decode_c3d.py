@@ -8,8 +8,11 @@ byte offset counted from the offset word; the data section starts at block POINT
 frame, POINT:USED points of 4 words then ANALOG:RATE / POINT:RATE samples of ANALOG:USED channels; words
 are 32-bit floats when POINT:SCALE < 0. Physical value = (raw - offset) * scale * gen_scale, in doubles.
 
-Usage: decode_c3d.py FILE > task_c3d_decoded.txt
+Usage: decode_c3d.py FILE > task_c3d_decoded.txt, or decode_c3d.py --check FILE (exit status 1 if the
+committed task_c3d_decoded.txt is not what it writes).
 """
+import io
+import os
 import struct
 import sys
 
@@ -57,8 +60,8 @@ def parameters(data):
     return {(groups[g], name): v for g, name, v in params if g in groups}
 
 
-def main():
-    data = open(sys.argv[1], "rb").read()
+def main(path):
+    data = open(path, "rb").read()
     prm = parameters(data)
     point_rate = prm[("POINT", "RATE")][0]
     analog_rate = prm[("ANALOG", "RATE")][0]
@@ -96,4 +99,11 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    if sys.argv[1] == "--check":
+        out, sys.stdout = sys.stdout, io.StringIO()
+        main(sys.argv[2])
+        written, sys.stdout = sys.stdout.getvalue(), out
+        committed = open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "task_c3d_decoded.txt")).read()
+        print("task_c3d_decoded.txt is " + ("up to date" if written == committed else "NOT what decode_c3d.py writes"))
+        sys.exit(0 if written == committed else 1)
+    main(sys.argv[1])
