@@ -243,6 +243,10 @@ class C3dReader {
         const std::size_t length = prm.dimensions[0];
         std::size_t strings = 1;
         for (std::size_t i = 1; i < dims; ++i) strings *= prm.dimensions[i];
+        // Strings of length 0 take no bytes, so the file does not bound their count (up to 255^6): one
+        // dimension's worth is allowed.
+        if (length == 0 && strings > 255)
+          failAt(p, "the character array " + prm.name + " has " + std::to_string(strings) + " strings of 0 characters (at most 255)");
         for (std::size_t k = 0; k < strings; ++k) prm.strings.push_back(trimmed(bytes_.substr(p + k * length, length)));
       }
     } else {

@@ -677,6 +677,10 @@ TEST(C3dRefuses, ParametersGivenTwiceOrMalformed) {
                   ps.push_back({"ANALOG", "FORMAT", -1, {4}, {}, {"BCD"}});
                 }),
                 "ANALOG:FORMAT is \"BCD\": must be SIGNED or UNSIGNED");
+  expectRefused(withParams([](auto& ps) {
+                  ps.push_back({"ANALOG", "EMPTY", -1, {0, 255, 2}, {}, {}});
+                }),
+                "the character array EMPTY has 510 strings of 0 characters (at most 255)");
   expectRefused(withParams([](auto& ps) { findParam(ps, "POINT", "RATE")->type = 3; }),
                 "the parameter RATE has element type 3: must be -1, 1, 2 or 4");
   expectRefused(withParams([](auto& ps) { findParam(ps, "ANALOG", "GEN_SCALE")->numbers = {std::numeric_limits<double>::infinity()}; }, true),
