@@ -11,6 +11,7 @@ set(LEMMM_CORE_SOURCES
   src/gait_cycle.cpp
   src/signal.cpp
   src/emg_processing.cpp
+  src/emg_channels.cpp
   src/emg_timing.cpp
   src/optimization/separable.cpp
   src/optimization/dual_newton.cpp

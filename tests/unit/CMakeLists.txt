@@ -12,6 +12,7 @@ lemmm_test(core_tests LABEL unit
   SOURCES spline_test.cpp model_test.cpp model_transforms_test.cpp kinematics_test.cpp geometry_test.cpp
           muscle_state_test.cpp trial_test.cpp trial_alignment_test.cpp optimization_test.cpp pipeline_test.cpp
           gait_cycle_test.cpp emg_timing_test.cpp signal_test.cpp emg_processing_test.cpp
+          emg_channels_test.cpp
   LIBS lemmm_core)
 target_compile_definitions(core_tests PRIVATE LEMMM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # One file per solver (core/src/optimization/), on tiny problems with known optima; they reach the solvers'
