@@ -28,4 +28,20 @@ inline Problem rejection(const std::string& body, Endpoint e = Endpoint::Geometr
   return accepted;
 }
 
+// Whether a problem has an item at `ptr`.
+inline bool hasPointer(const Problem& p, const std::string& ptr) {
+  for (const auto& e : p.errors)
+    if (e.pointer == ptr) return true;
+  return false;
+}
+
 }  // namespace lemmm::service::requests
+
+// A body refused with `status_` and an item at `pointer_` (in a test of namespace lemmm::service).
+#define EXPECT_REJECTED(body_, status_, pointer_)                                                                            \
+  do {                                                                                                                       \
+    const Problem p_ = ::lemmm::service::requests::rejection(body_);                                                         \
+    EXPECT_EQ(p_.status, status_);                                                                                           \
+    EXPECT_TRUE(::lemmm::service::requests::hasPointer(p_, pointer_))                                                        \
+        << "pointer " << (pointer_) << " missing; got " << (p_.errors.empty() ? std::string("none") : p_.errors[0].pointer); \
+  } while (0)

@@ -25,7 +25,8 @@ lemmm_test(solver_tests LABEL unit
 target_include_directories(solver_tests PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
 # service/: one test file per source file (tests/unit/service/).
 lemmm_test(service_tests LABEL unit
-  SOURCES service/request_decoder_test.cpp service/request_multipart_test.cpp service/request_limits_test.cpp
+  SOURCES service/request_decoder_test.cpp service/json_document_test.cpp service/request_options_test.cpp
+          service/request_multipart_test.cpp service/request_limits_test.cpp
           service/response_writer_test.cpp service/engine_test.cpp service/problems_test.cpp service/provenance_test.cpp
           service/model_cache_test.cpp service/warnings_test.cpp service/trial_checks_test.cpp
           service/json_writer_test.cpp service/subject_test.cpp service/tables_test.cpp service/api_test.cpp

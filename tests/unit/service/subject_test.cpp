@@ -45,8 +45,8 @@ TEST(Subject, FinishingSetsThePatellaStrengthAndKey) {
 TEST(Subject, ScaleSetProblemsNameThePartAndLine) {
   Subject s;
   ProblemList p;
-  readScaleSet("<ScaleSet><objects>\n<Scale><scales>1 3 1</scales><segment>femur_r</segment></Scale></objects></ScaleSet>", "/subject",
-               "subject", s, p);
+  readScaleSet("<ScaleSet><objects>\n<Scale><scales>1 3 1</scales><segment>femur_r</segment></Scale></objects></ScaleSet>", "/subject", "subject", s,
+               p);
   ASSERT_TRUE(p.any());
   try {
     p.raise();
