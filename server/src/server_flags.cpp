@@ -66,21 +66,20 @@ std::vector<Option> options(ServerConfig& c) {
       return true;
     };
   };
+  // A non-empty text into `field`.
+  auto text = [](std::string& field) {
+    return [&field](const char* v) {
+      field = v;
+      return *v != 0;
+    };
+  };
   return {
       {"port", "LEMMM_PORT", "TCP port (default 8080)", whole(c.port, 1, 65535)},
-      {"host", "LEMMM_HOST", "address to bind (default 0.0.0.0)",
-       [&c](const char* v) {
-         c.host = v;
-         return *v != 0;
-       }},
+      {"host", "LEMMM_HOST", "address to bind (default 0.0.0.0)", text(c.host)},
       {"admin-port", "LEMMM_ADMIN_PORT",
        "also serve /livez, /readyz, /healthz and /metrics on this port, with a listener and threads of their own (default: none)",
        whole(c.admin_port, 1, 65535)},
-      {"model", "LEMMM_MODEL", "model file (default: the bundled data/models/lemmm.json)",
-       [&c](const char* v) {
-         c.model_path = v;
-         return *v != 0;
-       }},
+      {"model", "LEMMM_MODEL", "model file (default: the bundled data/models/lemmm.json)", text(c.model_path)},
       {"emg-timing", "LEMMM_EMG_TIMING",
        "normative EMG timing for /forces with gait events (default: the bundled data/emg/perry1992_emg_timing.json; \"none\": no comparison)",
        [&c](const char* v) {

@@ -33,26 +33,10 @@ class JsonWriter {
  public:
   static constexpr std::size_t kFlushBytes = 64 * 1024;
   explicit JsonWriter(const ResponseSink& sink);
-  void beginObject() {
-    sep();
-    out_ += '{';
-    first_ = true;
-  }
-  void endObject() {
-    out_ += '}';
-    first_ = false;
-    maybeFlush();
-  }
-  void beginArray() {
-    sep();
-    out_ += '[';
-    first_ = true;
-  }
-  void endArray() {
-    out_ += ']';
-    first_ = false;
-    maybeFlush();
-  }
+  void beginObject() { open('{'); }
+  void endObject() { close('}'); }
+  void beginArray() { open('['); }
+  void endArray() { close(']'); }
   void key(std::string_view k);
   void value(double v);  // non-finite values become null (compute() rejects them before they get here)
   void value(int v) { value(static_cast<double>(v)); }
@@ -100,6 +84,16 @@ class JsonWriter {
   void finish() { flush(); }
 
  private:
+  void open(char bracket) {
+    sep();
+    out_ += bracket;
+    first_ = true;
+  }
+  void close(char bracket) {
+    out_ += bracket;
+    first_ = false;
+    maybeFlush();
+  }
   void maybeFlush() {
     if (out_.size() >= kFlushBytes) flush();
   }
