@@ -36,12 +36,14 @@ TEST(JsonWriter, NumbersAreTheShortestThatReadBack) {
 TEST(JsonWriter, LargeDocumentsArriveInPiecesThatJoinToTheWhole) {
   std::vector<std::size_t> sizes;
   std::string joined;
+  // The writer keeps a reference to its sink: the sink outlives it.
+  const ResponseSink sink = [&](std::string_view piece) {
+    sizes.push_back(piece.size());
+    joined += piece;
+    return true;
+  };
   {
-    JsonWriter w([&](std::string_view piece) {
-      sizes.push_back(piece.size());
-      joined += piece;
-      return true;
-    });
+    JsonWriter w(sink);
     // As a response is written: many series, each an array (the writer flushes at the end of a value
     // once kFlushBytes have gathered).
     w.beginObject();

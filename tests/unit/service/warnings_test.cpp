@@ -43,7 +43,8 @@ TEST(Warnings, ReservesUsedAboveTheThresholdOnly) {
   EXPECT_EQ(used->frames.size(), 69u);
   // With a reserve 1e4 times stronger, the muscles carry nearly everything: fewer frames pass 1e-3 N m.
   body["options"] = {{"reserves", {{"optimal_torque_Nm", 1e-3}}}};
-  const Warning* weak = find(warningsOf(body), "reserves_used");
+  const std::vector<Warning> weakWarnings = warningsOf(body);
+  const Warning* weak = find(weakWarnings, "reserves_used");
   ASSERT_NE(weak, nullptr);
   EXPECT_LE(weak->frames.size(), 69u);
 }
