@@ -24,7 +24,9 @@ class InternalError : public std::logic_error {
   std::string where_;
 };
 
-// LEMMM_DEMAND's failure (errors.cpp): throws InternalError.
+// LEMMM_DEMAND's failure (errors.cpp): throws InternalError. The const char* overload keeps the call at a
+// site with a literal reason as small as it always was (no std::string is built in the kernels' code).
+[[noreturn]] void failDemand(const char* condition, const char* why, const char* file, int line);
 [[noreturn]] void failDemand(const char* condition, const std::string& why, const char* file, int line);
 
 // Bad user input, with a JSON pointer to the offending field; what() reads "<pointer>: <message>".
