@@ -20,7 +20,7 @@ constexpr const char* kNames[] = {"kinematics", "kinetics", "options", "thesis",
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace lemmm::server;
+  using namespace lemmm::service;
   if (size < 2) return 0;
   const Endpoint ep = static_cast<Endpoint>(data[0] % 3);
   std::string_view rest(reinterpret_cast<const char*>(data) + 1, size - 1);

@@ -16,7 +16,7 @@ const lemmm::Model& model() { return lemmm::fuzz::bundledModel(); }
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace lemmm::server;
+  using namespace lemmm::service;
   if (size == 0) return 0;
   const Endpoint ep = static_cast<Endpoint>(data[0] % 3);  // first byte picks the endpoint
   const std::string_view body(reinterpret_cast<const char*>(data) + 1, size - 1);
