@@ -18,10 +18,8 @@ service::DocumentChoice documentChoice(const CliConfig& c) {
 }
 
 void chooseOutputs(const CliConfig& c, service::Request& req) {
-  if (c.format == OutputFormat::Csv || c.format == OutputFormat::Storage)
-    req.outputs = {c.table.quantity};
-  else if (c.format == OutputFormat::Thesis)
-    req.outputs = thesisQuantities(req.endpoint);
+  // A table's one quantity is the Engine's to set (Engine::compute, from documentChoice).
+  if (c.format == OutputFormat::Thesis) req.outputs = thesisQuantities(req.endpoint);
 }
 
 std::filesystem::path outputPath(const CliConfig& c, const std::string& name) {

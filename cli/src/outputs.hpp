@@ -10,8 +10,8 @@
 
 namespace lemmm::cli {
 
-// The quantities a request computes for the chosen format, as the server sets them: a table's one
-// quantity, every quantity of the thesis' files that the command computes, or (JSON) the request's own.
+// The quantities of the thesis' files that the command computes (--format thesis); a table's one quantity
+// is set by Engine::compute, JSON keeps the request's own.
 void chooseOutputs(const CliConfig& config, service::Request& request);
 // What the Engine writes for the chosen format: JSON (and the thesis' files, written here from the
 // result), or the table of --quantity.
